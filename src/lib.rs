@@ -10,6 +10,7 @@ pub mod contact;
 pub mod crack;
 pub mod dynamics;
 pub mod experiment;
+pub mod fe;
 pub mod format;
 pub mod geometry;
 pub mod numerics;
