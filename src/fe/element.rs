@@ -155,9 +155,10 @@ pub fn stiffness(x: &[[f64; 2]; 6], d: &[[f64; 3]; 3], thickness: f64) -> Option
             }
         }
     }
-    for r in 0..12 {
-        for c in 0..r {
-            k[r][c] = k[c][r];
+    for r in 1..12 {
+        let (upper, lower) = k.split_at_mut(r);
+        for (c, row) in upper.iter().enumerate() {
+            lower[0][c] = row[r];
         }
     }
     Some(k)

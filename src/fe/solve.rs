@@ -6,7 +6,7 @@ use super::element::{self, Material};
 use super::mesh::Mesh;
 use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::Llt;
-use faer::sparse::{SparseColMat, Triplet};
+use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use faer::{Mat, Side};
 
 /// The factorised stiffness matrix of one mesh with some degrees of freedom fixed (u = 0).
@@ -51,30 +51,63 @@ impl Factorised {
         if free_count == 0 {
             return Err(FeError::Solve("every degree of freedom is fixed".into()));
         }
+        // Lower-triangle pattern from the node adjacency, column by column (rows sorted).
+        let mut adjacent: Vec<Vec<usize>> = vec![Vec::new(); mesh.nodes.len()];
+        for el in &mesh.elements {
+            for &a in el {
+                adjacent[a].extend_from_slice(el);
+            }
+        }
+        let mut col_ptr = Vec::with_capacity(free_count + 1);
+        let mut row_idx = Vec::new();
+        col_ptr.push(0usize);
+        for (n, adj) in adjacent.iter_mut().enumerate() {
+            adj.sort_unstable();
+            adj.dedup();
+            for a in 0..2 {
+                let c = free[2 * n + a];
+                if c == usize::MAX {
+                    continue;
+                }
+                for &m in adj.iter() {
+                    for b in 0..2 {
+                        let r = free[2 * m + b];
+                        if r != usize::MAX && r >= c {
+                            row_idx.push(r);
+                        }
+                    }
+                }
+                col_ptr.push(row_idx.len());
+            }
+        }
+        drop(adjacent);
+        let mut values = vec![0.0; row_idx.len()];
         let d = material.d_matrix();
-        let mut triplets: Vec<Triplet<usize, usize, f64>> =
-            Vec::with_capacity(mesh.elements.len() * 78);
         for (e, el) in mesh.elements.iter().enumerate() {
             let k = element::stiffness(&mesh.element_nodes(e), &d, material.thickness)
                 .ok_or_else(|| FeError::Mesh(format!("element {e} is inverted or degenerate")))?;
             let dofs: [usize; 12] = std::array::from_fn(|i| free[2 * el[i / 2] + i % 2]);
-            for r in 0..12 {
-                let gr = dofs[r];
-                if gr == usize::MAX {
+            for c in 0..12 {
+                let gc = dofs[c];
+                if gc == usize::MAX {
                     continue;
                 }
-                for c in 0..12 {
-                    let gc = dofs[c];
-                    if gc != usize::MAX && gr >= gc {
-                        triplets.push(Triplet::new(gr, gc, k[r][c]));
+                let rows = &row_idx[col_ptr[gc]..col_ptr[gc + 1]];
+                for r in 0..12 {
+                    let gr = dofs[r];
+                    if gr != usize::MAX && gr >= gc {
+                        // The pattern holds every element pair, so the row is there.
+                        let at = rows.binary_search(&gr).map_err(|_| {
+                            FeError::Solve("internal: the sparsity pattern misses an entry".into())
+                        })?;
+                        values[col_ptr[gc] + at] += k[r][c];
                     }
                 }
             }
         }
-        let matrix =
-            SparseColMat::<usize, f64>::try_new_from_triplets(free_count, free_count, &triplets)
-                .map_err(|e| FeError::Solve(format!("assembly failed: {e:?}")))?;
-        drop(triplets);
+        let symbolic =
+            SymbolicSparseColMat::new_checked(free_count, free_count, col_ptr, None, row_idx);
+        let matrix = SparseColMat::<usize, f64>::new(symbolic, values);
         let llt = matrix.sp_cholesky(Side::Lower).map_err(|e| {
             FeError::Solve(format!(
                 "the stiffness matrix is not positive definite (is the body held?): {e:?}"

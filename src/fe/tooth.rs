@@ -19,6 +19,8 @@ use super::mesh::{self, Domain, Mesh, RefineOptions, graded_polyline, polyline_d
 use super::solve::{Factorised, add_edge_loads};
 use crate::crack::CrackPath;
 use crate::geometry::ToothGeometry;
+use crate::params::{CrackPathParams, PairParams};
+use crate::stiffness::StiffnessModel;
 use std::f64::consts::TAU;
 
 /// Element sizes of the graded mesh (m). The size at a point is the smallest of the feature
@@ -350,7 +352,7 @@ fn gear_domain(
     });
     let root_lines = [0usize, 6]
         .iter()
-        .map(|&k| fine.run_points(&runs[k]).to_vec())
+        .map(|&k| coarse.run_points(&coarse.runs[k]).to_vec())
         .collect();
     let field = SizeField {
         settings: *settings,
@@ -457,10 +459,13 @@ pub fn tooth_stiffness(
     )?;
     let edges = mesh.boundary_edges();
     // The bore: boundary edges with both corners on the bore circle, all three nodes fixed.
-    let on_bore = |n: usize| {
-        (mesh.nodes[n][0].hypot(mesh.nodes[n][1]) - tooth.bore_radius).abs()
-            < 1e-9 * tooth.bore_radius
-    };
+    // (The refinement may split bore edges: a node is on the bore when it is on its polygon.)
+    let bore: Vec<[f64; 2]> = domain.loops[1]
+        .iter()
+        .chain(domain.loops[1].first())
+        .copied()
+        .collect();
+    let on_bore = |n: usize| polyline_distance(mesh.nodes[n], &bore).0 < 1e-9 * tooth.bore_radius;
     let mut fixed = vec![false; mesh.dofs()];
     for e in edges.iter().filter(|e| on_bore(e[0]) && on_bore(e[1])) {
         for &n in e {
@@ -515,7 +520,8 @@ pub fn tooth_stiffness(
             .chunks(2)
             .map(|c| c[0] * lp.direction[0] + c[1] * lp.direction[1])
             .sum();
-        if !(total > 0.5 * contact.force) {
+        // (12-point Gauss on edges no longer than b/2 is good to ~1e-4; 1 % means a lost edge.)
+        if (total - contact.force).abs() >= 0.01 * contact.force || total.is_nan() {
             return Err(FeError::Mesh(format!(
                 "the load patch at AR = {:.3} carries {total} N of {} N",
                 lp.ar, contact.force
@@ -558,79 +564,310 @@ pub fn tooth_stiffness(
     })
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::geometry::MeshGeometry;
-    use crate::stiffness::StiffnessModel;
+/// Smallest Hertz half-width (m), where the pinion's radius of curvature vanishes (AR = 0 at the
+/// base circle): the element size at the load patches, so that no patch is a point load.
+pub const MIN_HALF_WIDTH: f64 = 0.02e-3;
 
-    pub(crate) struct Paper {
-        pub model: StiffnessModel,
-        pub material: Material,
-        pub contact: Contact,
-    }
+/// One refinement level of a convergence study.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConvergenceLevel {
+    /// Factor on every element size of [`MeshSettings`].
+    pub factor: f64,
+    /// Degrees of freedom of the mesh.
+    pub dofs: usize,
+    /// K at the load point (N/m).
+    pub load_point: f64,
+    /// K on the centre line (N/m).
+    pub centre_line: f64,
+}
 
-    pub(crate) fn paper() -> Paper {
-        let exp = crate::experiment::paper();
-        let model = StiffnessModel::new(&exp.pair, &exp.crack_path, &exp.model).unwrap();
-        let mesh: &MeshGeometry = model.mesh();
-        let material = Material {
-            youngs_modulus: exp.pair.youngs_modulus,
-            poisson_ratio: exp.pair.poisson_ratio,
-            thickness: exp.pair.face_width,
-            elasticity: exp.model.elasticity,
-        };
-        let contact = Contact {
-            force: exp.operating.input_torque / mesh.pinion.base_radius,
-            line_of_action_length: mesh.l_fi,
-            min_half_width: 0.02e-3,
-        };
-        Paper {
-            model,
-            material,
-            contact,
+/// The FE tooth of a gear pair next to its potential-energy model: the same tooth, crack path,
+/// elasticity and load positions (paper Fig. 11), the nominal force F_N = T_p / R_b1.
+#[derive(Debug, Clone)]
+pub struct FeToothModel {
+    pem: StiffnessModel,
+    crack: CrackPathParams,
+    material: Material,
+    contact: Contact,
+    settings: MeshSettings,
+}
+
+/// FE and PEM single-tooth stiffness of one crack state at the same positions.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ToothComparison {
+    /// The crack (a zero-length path when healthy).
+    pub crack: CrackPath,
+    /// PEM K_i = 1/(1/k_b + 1/k_s + 1/k_a + 1/k_f), no Hertz (docs/model.md §2.8), N/m.
+    pub pem: Vec<f64>,
+    /// The FE result.
+    pub fe: ToothFeResult,
+}
+
+impl FeToothModel {
+    /// The model of the pair `pem` was built for; `input_torque` T_p (N m) sets F_N.
+    pub fn new(
+        pem: &StiffnessModel,
+        pair: &PairParams,
+        crack: &CrackPathParams,
+        input_torque: f64,
+        settings: MeshSettings,
+    ) -> Self {
+        let mesh = pem.mesh();
+        Self {
+            pem: pem.clone(),
+            crack: crack.clone(),
+            material: Material {
+                youngs_modulus: pair.youngs_modulus,
+                poisson_ratio: pair.poisson_ratio,
+                thickness: pair.face_width,
+                elasticity: pem.options().elasticity,
+            },
+            contact: Contact {
+                force: input_torque / mesh.pinion.base_radius,
+                line_of_action_length: mesh.l_fi,
+                min_half_width: MIN_HALF_WIDTH,
+            },
+            settings,
         }
     }
 
-    #[test]
-    fn healthy_pinion_nine_positions() {
-        let p = paper();
-        let curve = p
-            .model
-            .stiffness_ratio_curve(0.0, 9, p.model.options().angle_ratio)
-            .unwrap();
+    /// The mesh settings.
+    pub fn settings(&self) -> &MeshSettings {
+        &self.settings
+    }
+
+    /// The slab's material.
+    pub fn material(&self) -> &Material {
+        &self.material
+    }
+
+    /// The nominal contact.
+    pub fn contact(&self) -> &Contact {
+        &self.contact
+    }
+
+    fn crack_path(&self, crack_length: f64) -> Result<CrackPath, FeError> {
+        Ok(CrackPath::new(
+            &self.pem.mesh().pinion,
+            &self.crack,
+            self.pem.options().crack_orientation,
+            crack_length,
+        )?)
+    }
+
+    /// The pinion tooth with a crack of `crack_length` (m) at `positions` equally spaced angle
+    /// ratios (paper Fig. 11), by FE and by the PEM.
+    pub fn pinion(&self, crack_length: f64, positions: usize) -> Result<ToothComparison, FeError> {
+        let curve = self.pem.stiffness_ratio_curve(
+            crack_length,
+            positions,
+            self.pem.options().angle_ratio,
+        )?;
         let pos: Vec<(f64, f64)> = curve
             .ar
             .iter()
             .copied()
             .zip(curve.alpha1.iter().copied())
             .collect();
-        let t = std::time::Instant::now();
-        let r = tooth_stiffness(
-            &p.model.mesh().pinion,
-            &p.material,
-            &p.contact,
+        let crack = self.crack_path(crack_length)?;
+        let fe = tooth_stiffness(
+            &self.pem.mesh().pinion,
+            &self.material,
+            &self.contact,
             &pos,
-            None,
-            &MeshSettings::converged(),
+            Some(&crack),
+            &self.settings,
+        )?;
+        Ok(ToothComparison {
+            crack,
+            pem: curve.stiffness,
+            fe,
+        })
+    }
+
+    /// h-convergence of K at the pitch point for a crack of `crack_length`: the mesh with every
+    /// size scaled by each of `factors`.
+    pub fn convergence(
+        &self,
+        crack_length: f64,
+        factors: &[f64],
+    ) -> Result<Vec<ConvergenceLevel>, FeError> {
+        let mesh = self.pem.mesh();
+        let pitch = mesh.pinion_alpha1(mesh.s_p);
+        let crack = self.crack_path(crack_length)?;
+        factors
+            .iter()
+            .map(|&factor| {
+                let r = tooth_stiffness(
+                    &mesh.pinion,
+                    &self.material,
+                    &self.contact,
+                    &[(f64::NAN, pitch)],
+                    Some(&crack),
+                    &self.settings.scaled(factor),
+                )?;
+                Ok(ConvergenceLevel {
+                    factor,
+                    dofs: r.dofs,
+                    load_point: r.load_point[0],
+                    centre_line: r.centre_line[0],
+                })
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Elasticity;
+    use std::sync::OnceLock;
+
+    fn model_with(settings: MeshSettings, elasticity: Elasticity) -> FeToothModel {
+        let exp = crate::experiment::paper();
+        let mut opts = exp.model.clone();
+        opts.elasticity = elasticity;
+        let pem = StiffnessModel::new(&exp.pair, &exp.crack_path, &opts).unwrap();
+        FeToothModel::new(
+            &pem,
+            &exp.pair,
+            &exp.crack_path,
+            exp.operating.input_torque,
+            settings,
         )
-        .unwrap();
-        eprintln!(
-            "{:?} dofs {} min angle {}",
-            t.elapsed(),
-            r.dofs,
-            r.min_angle_deg
-        );
-        for i in 0..9 {
-            eprintln!(
-                "AR {:.3} r {:.4} b {:.4} PEM {:.4e} FE lp {:.4e} cl {:.4e}",
-                r.positions[i].ar,
-                r.positions[i].radius * 1e3,
-                r.positions[i].half_width * 1e3,
-                curve.stiffness[i],
-                r.load_point[i],
-                r.centre_line[i]
-            );
+    }
+
+    fn model() -> FeToothModel {
+        model_with(MeshSettings::converged(), Elasticity::PlaneStress)
+    }
+
+    /// The paper's pinion at CLP 0, 25 and 45 %, nine positions, computed once for all tests.
+    fn paper_states() -> &'static [ToothComparison; 3] {
+        static STATES: OnceLock<[ToothComparison; 3]> = OnceLock::new();
+        STATES.get_or_init(|| {
+            let m = model();
+            let pl = crate::experiment::paper().crack_path.path_length;
+            [0.0, 25.0, 45.0].map(|clp| m.pinion(clp / 100.0 * pl, 9).unwrap())
+        })
+    }
+
+    #[test]
+    fn load_positions_follow_the_stiffness_ratio_curve() {
+        let [healthy, ..] = paper_states();
+        let m = model();
+        let tooth = &m.pem.mesh().pinion;
+        let p = &healthy.fe.positions;
+        assert_eq!(p.len(), 9);
+        assert!((p[0].radius - tooth.base_radius).abs() < 1e-12);
+        assert!((p[8].radius - tooth.tip_radius).abs() < 1e-12);
+        for (i, lp) in p.iter().enumerate() {
+            assert!((lp.ar - i as f64 / 8.0).abs() < 1e-15);
+            // The centre-line point is on the line of action through the load point.
+            let v = [
+                lp.centre_line_point[0] - lp.point[0],
+                lp.centre_line_point[1] - lp.point[1],
+            ];
+            assert!((v[0] * lp.direction[1] - v[1] * lp.direction[0]).abs() < 1e-15);
+            assert_eq!(lp.centre_line_point[0], 0.0);
+            assert!(lp.half_width >= MIN_HALF_WIDTH && lp.half_width < 0.1e-3);
         }
+        // The pitch-point Hertz half-width: b = sqrt(4 F R*/(π L E*)) by hand.
+        let mesh = m.pem.mesh();
+        let (r1, r2) = (mesh.s_p, mesh.l_fi - mesh.s_p);
+        let b = hertz_half_width(m.contact.force, r1, r2, 0.02, 2e11, 0.3);
+        let by_hand = (4.0 * 2128.36 * (r1 * r2 / (r1 + r2)) * 2.0 * 0.91
+            / (std::f64::consts::PI * 0.02 * 2e11))
+            .sqrt();
+        assert!((b - by_hand).abs() < 1e-5 * b, "{b} vs {by_hand}");
+    }
+
+    #[test]
+    fn healthy_tooth_agrees_with_the_potential_energy_model() {
+        let [healthy, ..] = paper_states();
+        let fe = &healthy.fe;
+        assert!(fe.min_angle_deg >= 29.9, "{}", fe.min_angle_deg);
+        for i in 0..9 {
+            let (pem, cl, lp) = (healthy.pem[i], fe.centre_line[i], fe.load_point[i]);
+            // Same problem (bending + shear + axial + foundation): within 10 %.
+            assert!(
+                (cl - pem).abs() < 0.1 * pem,
+                "AR {i}/8: FE {cl:e} PEM {pem:e}"
+            );
+            // The load point adds the local contact deformation.
+            assert!(lp < cl, "AR {i}/8");
+        }
+        // From AR = 1/8 to the tip the tooth softens.
+        assert!(fe.centre_line[1..].windows(2).all(|w| w[1] < w[0]));
+    }
+
+    #[test]
+    fn cracks_soften_the_tooth_more_by_fe_than_by_the_pem_near_the_root() {
+        let [h, c25, c45] = paper_states();
+        for i in 0..9 {
+            let measures: [fn(&ToothFeResult, usize) -> f64; 2] =
+                [|r, i| r.centre_line[i], |r, i| r.load_point[i]];
+            for f in measures {
+                assert!(
+                    f(&c45.fe, i) < f(&c25.fe, i) && f(&c25.fe, i) < f(&h.fe, i),
+                    "AR {i}/8"
+                );
+            }
+        }
+        // The PEM's foundation term ignores the crack (docs/model.md P12): at the lowest position
+        // the FE loses more stiffness.
+        let fe_drop = 1.0 - c45.fe.centre_line[0] / h.fe.centre_line[0];
+        let pem_drop = 1.0 - c45.pem[0] / h.pem[0];
+        assert!(fe_drop > pem_drop, "FE {fe_drop} PEM {pem_drop}");
+        // The slit opens: the cracked mesh has more nodes at the same positions.
+        assert!(c45.fe.dofs > h.fe.dofs);
+    }
+
+    #[test]
+    fn stiffness_at_the_pitch_point_is_converged() {
+        let m = model();
+        let pl = crate::experiment::paper().crack_path.path_length;
+        for clp in [0.0, 45.0] {
+            let levels = m
+                .convergence(clp / 100.0 * pl, &[1.0, std::f64::consts::FRAC_1_SQRT_2])
+                .unwrap();
+            assert!(levels[1].dofs > levels[0].dofs);
+            let measures: [fn(&ConvergenceLevel) -> f64; 2] = [|l| l.load_point, |l| l.centre_line];
+            for k in measures {
+                let change = (k(&levels[1]) - k(&levels[0])).abs() / k(&levels[1]);
+                assert!(
+                    change < 0.005,
+                    "CLP {clp}: last refinement changes K by {:.3} %",
+                    change * 100.0
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn plane_strain_is_stiffer_than_plane_stress() {
+        let coarse = MeshSettings::converged().scaled(2.0);
+        let stress = model_with(coarse, Elasticity::PlaneStress)
+            .pinion(0.0, 2)
+            .unwrap();
+        let strain = model_with(coarse, Elasticity::PlaneStrain)
+            .pinion(0.0, 2)
+            .unwrap();
+        for i in 0..2 {
+            let ratio = strain.fe.centre_line[i] / stress.fe.centre_line[i];
+            // Stiffer, but by less than the bending modulus ratio 1/(1 − ν²) = 1.099: the
+            // shear modulus is the same in both.
+            assert!(ratio > 1.02 && ratio < 1.099, "{ratio}");
+        }
+    }
+
+    #[test]
+    fn bad_inputs_are_errors() {
+        let m = model();
+        let tooth = &m.pem.mesh().pinion;
+        let none: [(f64, f64); 0] = [];
+        assert!(tooth_stiffness(tooth, &m.material, &m.contact, &none, None, &m.settings).is_err());
+        let mut c = m.contact;
+        c.force = 0.0;
+        assert!(tooth_stiffness(tooth, &m.material, &c, &[(0.5, 0.3)], None, &m.settings).is_err());
     }
 }
