@@ -1,6 +1,6 @@
 //! The commands behind the CLI: load and validate experiments, compute them, write the report.
 
-use crate::experiment::{self, Experiment, InputError};
+use crate::experiment::{Experiment, InputError};
 use crate::report::{self, RunMeta};
 use crate::results::{StudyResults, Verdict};
 use crate::study::{self, Timings};
@@ -62,7 +62,7 @@ pub struct RunSummary {
 
 /// Loads and validates experiment files (the `check` command).
 pub fn check(files: &[PathBuf]) -> Result<Vec<Experiment>, AppError> {
-    Ok(experiment::load_all(files)?)
+    Ok(study::load_all(files)?)
 }
 
 /// Per-experiment and per-stage timings of a computation.
@@ -154,7 +154,7 @@ pub fn run(files: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError>
     };
     pool.install(|| {
         let t_load = Instant::now();
-        let exps = experiment::load_all(files)?;
+        let exps = study::load_all(files)?;
         let load = t_load.elapsed();
         let total: usize = exps.iter().map(study::simulation_count).sum();
         let bar = progress_bar(total);

@@ -1,23 +1,25 @@
 //! Experiment files: the only place YAML is parsed. An experiment is read, merged field by field
-//! over its base file, validated, and converted to SI exactly once; everything downstream sees only
-//! the typed [`Experiment`].
+//! over its base file, its parameter sections and sweeps are validated and converted to SI exactly
+//! once. Outputs and claims stay located YAML items ([`Item`]): `study` owns their kinds and
+//! validates each with the [`ItemCheck`] helpers, so that every error carries file:line:column.
+//!
+//! A leaf: this module imports only `params` and `units`, no physics, results or signal types.
 
 mod locate;
-mod physics_checks;
+mod params;
 pub mod raw;
-mod validate;
+mod read;
+mod refs;
+mod sweeps;
 
 pub use locate::locate;
-pub use raw::{
-    Aggregate, Direction, Quantity, Rank, RatioNormalisation, Relation, SignalKind, StiffnessAxis,
-};
-pub use validate::CONDITION_INDICATORS;
+pub use read::hint_names;
+pub use refs::ItemCheck;
 
 use crate::params::{
     CrackPathParams, CrackState, ModelOptions, OperatingParams, PairParams, SimulationParams,
 };
-use crate::results::ParameterRow;
-use crate::signal::indicators::Indicator;
+use read::Locator;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -76,11 +78,11 @@ impl std::error::Error for InputError {}
 /// Signal-analysis settings of an experiment (SI).
 #[derive(Debug, Clone, PartialEq)]
 pub struct AnalysisParams {
-    /// Band (Hz) over which "the peak of the spectrum" is taken (spec §5.2).
+    /// Band (Hz) over which "the peak of the spectrum" is taken (docs/model.md §5.2).
     pub spectrum_band: [f64; 2],
     /// A spectral peak counts when its prominence is at least this fraction of the band maximum.
     pub peak_prominence_ratio: f64,
-    /// Highest mesh harmonic frequency (Hz) kept in the regular signal (spec §5.3).
+    /// Highest mesh harmonic frequency (Hz) kept in the regular signal (docs/model.md §5.3).
     pub condition_max_frequency: f64,
 }
 
@@ -102,297 +104,6 @@ pub struct Sweep {
     pub cases: Vec<Case>,
 }
 
-/// What a claim or trend measures in each case.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Metric {
-    /// A Table 5 indicator of the chosen signal.
-    Indicator(Indicator),
-    /// The largest spectral amplitude in the analysis band (spec §5.2).
-    SpectralPeak,
-    /// The smallest mesh force of the kept record (spec P13).
-    MinMeshForce,
-    /// Minimum, mean and maximum of K_T over a revolution.
-    KtMin,
-    KtMean,
-    KtMax,
-    /// The largest relative fall (%) of K_T below the healthy case 0 at the same angle.
-    KtMaxDrop,
-}
-
-impl Metric {
-    /// The unit suffix its YAML name carries when given as a dimensional value (`peak_m`).
-    pub fn unit_suffix(&self) -> Option<&'static str> {
-        match self {
-            Metric::Indicator(Indicator::Peak) | Metric::Indicator(Indicator::Rms) => Some("_m"),
-            Metric::SpectralPeak => Some("_m"),
-            Metric::MinMeshForce => Some("_n"),
-            Metric::KtMin | Metric::KtMean | Metric::KtMax => Some("_n_per_m"),
-            Metric::KtMaxDrop => Some("_percent"),
-            Metric::Indicator(_) => None,
-        }
-    }
-
-    /// The YAML name.
-    pub fn name(&self) -> String {
-        match self {
-            Metric::Indicator(i) => i.name().to_string(),
-            Metric::SpectralPeak => "spectral_peak".into(),
-            Metric::MinMeshForce => "min_mesh_force".into(),
-            Metric::KtMin => "kt_min".into(),
-            Metric::KtMean => "kt_mean".into(),
-            Metric::KtMax => "kt_max".into(),
-            Metric::KtMaxDrop => "kt_max_drop".into(),
-        }
-    }
-
-    /// True when the metric needs a simulated signal.
-    pub fn needs_signal(&self) -> bool {
-        matches!(
-            self,
-            Metric::Indicator(_) | Metric::SpectralPeak | Metric::MinMeshForce
-        )
-    }
-}
-
-/// An experiment-level number (not per case).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ScalarMetric {
-    /// Mean number of contact points of the pair, from the contact analysis (paper Table 1).
-    ContactRatio,
-    /// The closed-form contact ratio (spec §1.3).
-    ContactRatioFormula,
-    /// Largest |code − formula| / formula of the Fig. 5 study, in %.
-    ContactRatioStudyMaxErrorPercent,
-}
-
-/// Figures and tables an experiment asks for (SI values).
-#[derive(Debug, Clone, PartialEq)]
-pub enum OutputKind {
-    ToothDrawing {
-        crack_fractions: Vec<f64>,
-    },
-    ContactPoints {
-        angle_steps: u32,
-    },
-    ContactRatioStudy {
-        pinion_teeth: Vec<u32>,
-        gear_ratios: Vec<u32>,
-        /// Factor ≥ 1 on each case's minimum angle-step count (spec N10).
-        step_margin: Option<f64>,
-    },
-    StiffnessRatio {
-        crack_fractions: Vec<f64>,
-        positions: u32,
-        fit_degree: u32,
-        normalise: RatioNormalisation,
-    },
-    MeshStiffness {
-        sweep: usize,
-        cases: Vec<usize>,
-        x_axis: StiffnessAxis,
-        /// Axis range in rad (angle) or s (time).
-        range: Option<[f64; 2]>,
-    },
-    StiffnessSummary {
-        sweeps: Vec<usize>,
-    },
-    CrackCases {
-        sweep: usize,
-    },
-    NaturalFrequencies,
-    DynamicsSummary {
-        sweeps: Vec<usize>,
-    },
-    TimeSignal {
-        sweep: usize,
-        case: usize,
-        signal: SignalKind,
-    },
-    IndicatorTrend {
-        sweep: usize,
-        signal: SignalKind,
-        quantity: Quantity,
-        indicators: Vec<Indicator>,
-    },
-    Spectrum {
-        sweep: usize,
-        case: usize,
-        signal: SignalKind,
-        /// Displayed band (Hz).
-        band: [f64; 2],
-        label_peaks: u32,
-        /// Band (Hz) in which peaks are counted.
-        count_band: Option<[f64; 2]>,
-    },
-    SpectralPeakTrend {
-        sweeps: Vec<usize>,
-        signal: SignalKind,
-        quantity: Quantity,
-        fit_degree: Option<u32>,
-    },
-    ConditionTrend {
-        sweeps: Vec<usize>,
-        indicators: Vec<String>,
-        quantity: Quantity,
-    },
-    NoiseSensitivity {
-        sweep: usize,
-        signal: SignalKind,
-        quantity: Quantity,
-        seeds: u32,
-        indicators: Vec<Indicator>,
-    },
-}
-
-impl OutputKind {
-    /// True when the output needs simulated signals.
-    pub fn needs_dynamics(&self) -> bool {
-        matches!(
-            self,
-            OutputKind::NaturalFrequencies
-                | OutputKind::DynamicsSummary { .. }
-                | OutputKind::TimeSignal { .. }
-                | OutputKind::IndicatorTrend { .. }
-                | OutputKind::Spectrum { .. }
-                | OutputKind::SpectralPeakTrend { .. }
-                | OutputKind::ConditionTrend { .. }
-                | OutputKind::NoiseSensitivity { .. }
-        )
-    }
-}
-
-/// One requested output.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Output {
-    pub id: String,
-    pub paper_figure: Option<String>,
-    pub paper_table: Option<String>,
-    pub title: Option<String>,
-    pub kind: OutputKind,
-}
-
-/// The check that decides a claim.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Check {
-    Monotonic {
-        sweep: usize,
-        signal: SignalKind,
-        metrics: Vec<Metric>,
-        direction: Direction,
-        from_case: usize,
-        to_case: usize,
-        tolerance: f64,
-    },
-    Value {
-        sweep: usize,
-        case: usize,
-        signal: SignalKind,
-        metric: Metric,
-        quantity: Quantity,
-        expected: f64,
-        tolerance: f64,
-    },
-    Scalar {
-        metric: ScalarMetric,
-        expected: Option<f64>,
-        tolerance: Option<f64>,
-        at_most: Option<f64>,
-    },
-    Ranking {
-        sweep: usize,
-        signal: SignalKind,
-        quantity: Quantity,
-        candidates: Vec<Metric>,
-        expected: Metric,
-        rank: Rank,
-        aggregate: Aggregate,
-        from_case: usize,
-        to_case: usize,
-    },
-    Constant {
-        sweep: usize,
-        signal: SignalKind,
-        metric: Metric,
-        from_case: usize,
-        to_case: usize,
-        tolerance: f64,
-    },
-    Fit {
-        sweep: usize,
-        signal: SignalKind,
-        metric: Metric,
-        quantity: Quantity,
-        degree: u32,
-        min_r2: f64,
-        from_case: usize,
-    },
-    Slope {
-        steeper: usize,
-        than: usize,
-        signal: SignalKind,
-        metric: Metric,
-        quantity: Quantity,
-    },
-    Compare {
-        left: usize,
-        right: usize,
-        relation: Relation,
-        signal: SignalKind,
-        metric: Metric,
-        cases: Vec<usize>,
-    },
-    VersusHealthy {
-        sweep: usize,
-        signal: SignalKind,
-        metrics: Vec<Metric>,
-        cases: Vec<usize>,
-        relation: Relation,
-    },
-    RiseThenFall {
-        sweep: usize,
-        signal: SignalKind,
-        metrics: Vec<Metric>,
-        from_case: usize,
-    },
-    PeakCount {
-        sweep: usize,
-        signal: SignalKind,
-        band: [f64; 2],
-        cases: Vec<usize>,
-    },
-}
-
-impl Check {
-    /// True when deciding the claim needs simulated signals.
-    pub fn needs_dynamics(&self) -> bool {
-        let any = |m: &[Metric]| m.iter().any(Metric::needs_signal);
-        match self {
-            Check::Monotonic { metrics, .. }
-            | Check::VersusHealthy { metrics, .. }
-            | Check::RiseThenFall { metrics, .. } => any(metrics),
-            Check::Value { metric, .. }
-            | Check::Constant { metric, .. }
-            | Check::Fit { metric, .. }
-            | Check::Slope { metric, .. }
-            | Check::Compare { metric, .. } => metric.needs_signal(),
-            Check::Ranking { candidates, .. } => any(candidates),
-            Check::Scalar { .. } => false,
-            Check::PeakCount { .. } => true,
-        }
-    }
-}
-
-/// One claim of the paper to check.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ClaimSpec {
-    pub id: String,
-    pub statement: String,
-    pub paper_figure: Option<String>,
-    /// What the paper states (shown beside our value).
-    pub paper_value: String,
-    pub check: Check,
-}
-
 /// A validated experiment, in SI units.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Experiment {
@@ -408,18 +119,46 @@ pub struct Experiment {
     pub model: ModelOptions,
     pub analysis: AnalysisParams,
     pub sweeps: Vec<Sweep>,
-    pub outputs: Vec<Output>,
-    pub claims: Vec<ClaimSpec>,
+    /// The requested figures and tables, as located YAML (validated by `study`).
+    pub outputs: Vec<Item>,
+    /// The paper's claims to check, as located YAML (validated by `study`).
+    pub claims: Vec<Item>,
     /// Every input value as written, with its origin (for the report's parameter table).
-    pub parameters: Vec<ParameterRow>,
+    pub parameters: Vec<InputValue>,
+    /// The texts of the experiment and its base file, to locate errors found after loading.
+    locator: Locator,
 }
 
 impl Experiment {
-    /// True when any output or claim needs the dynamic simulation.
-    pub fn needs_dynamics(&self) -> bool {
-        self.outputs.iter().any(|o| o.kind.needs_dynamics())
-            || self.claims.iter().any(|c| c.check.needs_dynamics())
+    /// An error at `field` (a path such as `outputs[2].angle_steps`), located in the experiment
+    /// if it sets the field, else in its base file, else at the closest enclosing field.
+    pub fn error(
+        &self,
+        field: &str,
+        message: impl Into<String>,
+        hint: Option<String>,
+    ) -> InputError {
+        self.locator.err(field, message, hint)
     }
+}
+
+/// One input value as written, with its origin (`experiment` or the base file's name).
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputValue {
+    pub field: String,
+    pub value: String,
+    pub origin: String,
+}
+
+/// One output or claim of an experiment file: its `kind`, its field path (`outputs[3]`) and its
+/// other fields, not yet interpreted.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Item {
+    /// `outputs[i]` or `claims[i]`.
+    pub field: String,
+    pub kind: String,
+    /// Every field of the item except `kind`.
+    pub body: serde_yaml::Mapping,
 }
 
 /// The typed parameter sections of an experiment (SI).
@@ -437,12 +176,12 @@ pub struct Parameters {
 /// `experiments/base/paper.yaml` defines them (the file is compiled in). Tests and benchmarks use
 /// this instead of restating the values.
 pub fn paper() -> Parameters {
-    validate::paper().expect("experiments/base/paper.yaml is a valid base file")
+    read::paper().expect("experiments/base/paper.yaml is a valid base file")
 }
 
 /// Reads, merges, validates and converts one experiment file.
 pub fn load(path: &Path) -> Result<Experiment, InputError> {
-    validate::load(path)
+    read::load(path)
 }
 
 /// The experiment files of a directory (`*.yaml`, `*.yml`, not recursive), sorted by name.

@@ -95,7 +95,7 @@ section! {
 }
 
 section! {
-    /// `crack_path`: paper Table 1, spec §3.1.
+    /// `crack_path`: paper Table 1, docs/model.md §3.1.
     RawCrackPath {
         path_length_mm: f64,
         angle_deg: f64,
@@ -116,7 +116,7 @@ section! {
 }
 
 section! {
-    /// `simulation`: spec §4.7–4.8.
+    /// `simulation`: docs/model.md §4.7–4.8.
     RawSimulation {
         sample_rate_hz: f64,
         revolutions: u32,
@@ -129,7 +129,7 @@ section! {
 }
 
 section! {
-    /// `model`: the choices the spec marks [U].
+    /// `model`: the modelling choices the paper leaves open (docs/model.md, marked [U]).
     RawModel {
         crack_model: CrackModel,
         crack_orientation: CrackOrientation,
@@ -209,9 +209,10 @@ pub struct RawExperiment {
     pub analysis: Option<RawAnalysis>,
     #[serde(default)]
     pub sweeps: Vec<RawSweep>,
-    pub outputs: Vec<RawOutput>,
+    /// Interpreted by `study`, one kind at a time.
+    pub outputs: Vec<serde_yaml::Value>,
     #[serde(default)]
-    pub claims: Vec<RawClaim>,
+    pub claims: Vec<serde_yaml::Value>,
 }
 
 impl RawExperiment {
@@ -253,7 +254,7 @@ fn one() -> u32 {
     1
 }
 
-/// The paper's scenario generators (spec §3.4).
+/// The paper's scenario generators (docs/model.md §3.4).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawScenario {
@@ -286,348 +287,4 @@ pub struct RawCrack {
     pub tooth: u32,
     pub clp_percent: Option<f64>,
     pub crack_length_mm: Option<f64>,
-}
-
-/// Which signal an output or claim uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum SignalKind {
-    /// The analysed pinion y-displacement with noise (spec §4.8).
-    Original,
-    /// The paper's residual: faulty + noise₁ − (healthy + noise₂).
-    Residual,
-}
-
-/// What a trend shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Quantity {
-    Value,
-    PercentChange,
-    Normalised,
-}
-
-/// The x axis of a mesh-stiffness figure.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum StiffnessAxis {
-    AngleDeg,
-    TimeMs,
-}
-
-/// Normalisation of the stiffness ratio (spec §2.8).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum RatioNormalisation {
-    /// K_i / K_max of the healthy tooth.
-    Healthy,
-    /// K_i / K_max of the same crack state.
-    Own,
-}
-
-/// One figure or table to produce (the `kind` field selects it).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
-pub enum RawOutput {
-    ToothDrawing {
-        id: String,
-        paper_figure: Option<String>,
-        title: Option<String>,
-        clp_percent: Option<Vec<f64>>,
-    },
-    ContactPoints {
-        id: String,
-        paper_figure: Option<String>,
-        paper_table: Option<String>,
-        title: Option<String>,
-        angle_steps: Option<u32>,
-    },
-    ContactRatioStudy {
-        id: String,
-        paper_figure: Option<String>,
-        paper_table: Option<String>,
-        title: Option<String>,
-        pinion_teeth: Vec<u32>,
-        gear_ratios: Vec<u32>,
-        step_margin: Option<f64>,
-    },
-    StiffnessRatio {
-        id: String,
-        paper_figure: Option<String>,
-        paper_table: Option<String>,
-        title: Option<String>,
-        clp_percent: Vec<f64>,
-        positions: Option<u32>,
-        fit_degree: Option<u32>,
-        normalise: Option<RatioNormalisation>,
-    },
-    MeshStiffness {
-        id: String,
-        paper_figure: Option<String>,
-        title: Option<String>,
-        sweep: String,
-        cases: Vec<usize>,
-        x_axis: Option<StiffnessAxis>,
-        range: Option<[f64; 2]>,
-    },
-    StiffnessSummary {
-        id: String,
-        paper_table: Option<String>,
-        title: Option<String>,
-        sweeps: Vec<String>,
-    },
-    CrackCases {
-        id: String,
-        paper_table: Option<String>,
-        title: Option<String>,
-        sweep: String,
-    },
-    NaturalFrequencies {
-        id: String,
-        paper_table: Option<String>,
-        title: Option<String>,
-    },
-    DynamicsSummary {
-        id: String,
-        paper_table: Option<String>,
-        title: Option<String>,
-        sweeps: Vec<String>,
-    },
-    TimeSignal {
-        id: String,
-        paper_figure: Option<String>,
-        title: Option<String>,
-        sweep: String,
-        case: usize,
-        signal: SignalKind,
-    },
-    IndicatorTrend {
-        id: String,
-        paper_figure: Option<String>,
-        paper_table: Option<String>,
-        title: Option<String>,
-        sweep: String,
-        signal: SignalKind,
-        quantity: Quantity,
-        indicators: Option<Vec<String>>,
-    },
-    Spectrum {
-        id: String,
-        paper_figure: Option<String>,
-        title: Option<String>,
-        sweep: String,
-        case: usize,
-        signal: SignalKind,
-        band_khz: Option<[f64; 2]>,
-        label_peaks: Option<u32>,
-        count_peaks_khz: Option<[f64; 2]>,
-    },
-    SpectralPeakTrend {
-        id: String,
-        paper_figure: Option<String>,
-        paper_table: Option<String>,
-        title: Option<String>,
-        sweeps: Vec<String>,
-        signal: SignalKind,
-        quantity: Quantity,
-        fit_degree: Option<u32>,
-    },
-    ConditionTrend {
-        id: String,
-        paper_table: Option<String>,
-        title: Option<String>,
-        sweeps: Vec<String>,
-        indicators: Option<Vec<String>>,
-        quantity: Quantity,
-    },
-    NoiseSensitivity {
-        id: String,
-        paper_figure: Option<String>,
-        title: Option<String>,
-        sweep: String,
-        signal: SignalKind,
-        quantity: Quantity,
-        seeds: u32,
-        indicators: Option<Vec<String>>,
-    },
-}
-
-/// Direction of a monotonic trend.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Direction {
-    Increasing,
-    Decreasing,
-}
-
-/// Which end of a ranking.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Rank {
-    Largest,
-    Smallest,
-}
-
-/// How a ranking aggregates over the cases.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Aggregate {
-    /// The expected metric ranks first in every case of the range.
-    EachCase,
-    /// The expected metric ranks first by its largest |value| over the range.
-    MaxAbs,
-}
-
-/// Comparison relation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Relation {
-    Greater,
-    Less,
-}
-
-/// One of the paper's claims, with the check that decides it (the `kind` field selects it).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
-pub enum RawClaim {
-    /// The metrics rise (or fall) monotonically over a range of cases.
-    Monotonic {
-        id: String,
-        statement: String,
-        paper_figure: Option<String>,
-        paper_value: Option<String>,
-        sweep: String,
-        signal: Option<SignalKind>,
-        metrics: Vec<String>,
-        direction: Direction,
-        from_case: Option<usize>,
-        to_case: Option<usize>,
-        tolerance_percent: Option<f64>,
-    },
-    /// The paper's printed values at one case, within a tolerance; dimensional metrics carry
-    /// their unit in the name when `quantity` is `value` (`peak_m`, `rms_m`, `spectral_peak_m`,
-    /// `min_mesh_force_n`).
-    Values {
-        id: String,
-        statement: String,
-        paper_figure: Option<String>,
-        sweep: String,
-        case: usize,
-        signal: Option<SignalKind>,
-        quantity: Option<Quantity>,
-        expected: std::collections::BTreeMap<String, f64>,
-        tolerance_percent: f64,
-    },
-    /// An experiment-level number within a tolerance or below a bound.
-    Scalar {
-        id: String,
-        statement: String,
-        paper_figure: Option<String>,
-        metric: String,
-        expected: Option<f64>,
-        tolerance_percent: Option<f64>,
-        at_most: Option<f64>,
-    },
-    /// One metric ranks first (largest or smallest) among candidates.
-    Ranking {
-        id: String,
-        statement: String,
-        paper_figure: Option<String>,
-        paper_value: Option<String>,
-        sweep: String,
-        signal: Option<SignalKind>,
-        quantity: Option<Quantity>,
-        candidates: Vec<String>,
-        expected: String,
-        rank: Rank,
-        aggregate: Option<Aggregate>,
-        from_case: Option<usize>,
-        to_case: Option<usize>,
-    },
-    /// A metric stays constant within a tolerance over a range of cases.
-    Constant {
-        id: String,
-        statement: String,
-        paper_figure: Option<String>,
-        paper_value: Option<String>,
-        sweep: String,
-        signal: Option<SignalKind>,
-        metric: String,
-        from_case: Option<usize>,
-        to_case: Option<usize>,
-        tolerance_percent: f64,
-    },
-    /// A polynomial of the given degree fits the metric against the case x with R² ≥ min_r2.
-    Fit {
-        id: String,
-        statement: String,
-        paper_figure: Option<String>,
-        paper_value: Option<String>,
-        sweep: String,
-        signal: Option<SignalKind>,
-        metric: String,
-        quantity: Option<Quantity>,
-        degree: u32,
-        min_r2: f64,
-        from_case: Option<usize>,
-    },
-    /// The least-squares slope of a metric is larger in one sweep than in another.
-    Slope {
-        id: String,
-        statement: String,
-        paper_figure: Option<String>,
-        paper_value: Option<String>,
-        steeper: String,
-        than: String,
-        signal: Option<SignalKind>,
-        metric: String,
-        quantity: Option<Quantity>,
-    },
-    /// A metric of one sweep compared with another sweep, case by case.
-    Compare {
-        id: String,
-        statement: String,
-        paper_figure: Option<String>,
-        paper_value: Option<String>,
-        left: String,
-        right: String,
-        relation: Relation,
-        signal: Option<SignalKind>,
-        metric: String,
-        cases: Vec<usize>,
-    },
-    /// Metrics at a case relative to the healthy case 0.
-    VersusHealthy {
-        id: String,
-        statement: String,
-        paper_figure: Option<String>,
-        paper_value: Option<String>,
-        sweep: String,
-        signal: Option<SignalKind>,
-        metrics: Vec<String>,
-        cases: Vec<usize>,
-        relation: Relation,
-    },
-    /// The metrics first rise and then fall: the maximum lies strictly inside the case range.
-    RiseThenFall {
-        id: String,
-        statement: String,
-        paper_figure: Option<String>,
-        paper_value: Option<String>,
-        sweep: String,
-        signal: Option<SignalKind>,
-        metrics: Vec<String>,
-        from_case: Option<usize>,
-    },
-    /// The number of spectral peaks in a band equals the number of cracked teeth.
-    PeakCount {
-        id: String,
-        statement: String,
-        paper_figure: Option<String>,
-        paper_value: Option<String>,
-        sweep: String,
-        signal: Option<SignalKind>,
-        band_khz: [f64; 2],
-        cases: Vec<usize>,
-    },
 }

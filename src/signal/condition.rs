@@ -3,8 +3,8 @@
 //! Pipeline of one record: [`tsa`] → DFT of one averaged revolution (bin k = shaft order k) →
 //! [`OrderSignals`] (regular, CI-residual, difference) and the mesh-band Hilbert envelope
 //! ([`RecordAnalysis`]) → [`ConditionIndicators`]. NA4 and NB4 need the run ensemble, ordered by
-//! severity: [`condition_indicators_series`]. [`definition_lines`] states every definition and
-//! choice in one line each, with its source, for the report.
+//! severity: [`condition_indicators_series`]. The report's one-line definitions live with the
+//! `condition_trend` output (`study::outputs::condition_trend`).
 //!
 //! Naming (spec §7 P8): `residual_ci` is the condition-indicator literature's residual (TSA minus
 //! the regular meshing components), not the paper's faulty-minus-healthy residual.
@@ -506,131 +506,6 @@ pub fn condition_indicators_series(
     Ok(indicators_series(&analyses, &healthy, cfg))
 }
 
-/// Every definition and choice of this module in one line, with its source, filled with the
-/// configuration's values: (name, statement) pairs for the report.
-pub fn definition_lines(cfg: &ConditionConfig) -> Vec<(&'static str, String)> {
-    let z = cfg.teeth;
-    let h = cfg.mesh_harmonics;
-    let b = cfg.nb4_half_band;
-    vec![
-        (
-            "TSA",
-            format!(
-                "sample-by-sample mean of the record's whole revolutions, N = {} samples per \
-                 revolution; a record that is not a whole number of revolutions is rejected \
-                 (spec §5.3)",
-                cfg.samples_per_rev
-            ),
-        ),
-        (
-            "order spectrum",
-            "DFT of one TSA revolution, bin k = shaft order k; amplitude A(k) = 2|X_k|/N, so a \
-             cosine of amplitude a gives A = a (spec §5.2 scaling)"
-                .to_string(),
-        ),
-        (
-            "regular",
-            format!(
-                "TSA restricted to DC, shaft orders 1–{} and the mesh harmonics {z}·h, h = 1…{h} \
-                 (orders up to {}) (spec §5.3; MATLAB tsaregular)",
-                cfg.shaft_orders,
-                z * h
-            ),
-        ),
-        (
-            "residual_ci",
-            "TSA − regular; the CI literature's residual, not the paper's faulty − healthy \
-             residual (spec §5.3, §7 P8; MATLAB tsaresidual)"
-                .to_string(),
-        ),
-        (
-            "difference",
-            format!(
-                "residual_ci minus the sidebands {z}·h ± 1…{}, h = 1…{h} (spec §5.3; MATLAB \
-                 tsadifference, NumSidebands = {})",
-                cfg.sidebands, cfg.sidebands
-            ),
-        ),
-        (
-            "FM0",
-            format!("(max TSA − min TSA) / Σ_{{h=1}}^{{{h}}} A({z}·h) (spec §5.3; Stewart 1977)"),
-        ),
-        (
-            "FM4",
-            "N Σ(d − d̄)⁴ / [Σ(d − d̄)²]², d = difference signal (spec §5.3; Stewart 1977)"
-                .to_string(),
-        ),
-        (
-            "M6A",
-            "N² Σ(d − d̄)⁶ / [Σ(d − d̄)²]³ (spec §5.3; Martin 1989)".to_string(),
-        ),
-        (
-            "M8A",
-            "N³ Σ(d − d̄)⁸ / [Σ(d − d̄)²]⁴, N³ and not the N² of one public code (spec §5.3; \
-             Martin 1989)"
-                .to_string(),
-        ),
-        (
-            "NA4",
-            "N Σ(r_M − r̄_M)⁴ / {(1/M) Σ_{j=1}^{M} Σ(r_j − r̄_j)²}², r = residual_ci, records \
-             ordered by increasing severity, M = 1-based index of the record (spec §5.3; \
-             Zakrajsek, Handschuh & Decker 1994)"
-                .to_string(),
-        ),
-        (
-            "NA4*",
-            "NA4 with the denominator {Σ(r_h − r̄_h)²}² of the healthy record (spec §5.3; \
-             Decker 2002)"
-                .to_string(),
-        ),
-        (
-            "NB4 envelope",
-            format!(
-                "E = |b + i·H[b]|, b = TSA band-passed to shaft orders {}–{} (mesh order {z} ± \
-                 {b}, B = ⌊(Z − 1)/2⌋: the widest band whose neighbouring mesh-harmonic bands \
-                 do not overlap), analytic signal by FFT (spec §5.3; Zakrajsek et al. 1994)",
-                z - b,
-                z + b
-            ),
-        ),
-        (
-            "NB4",
-            "NA4 with r replaced by the envelope E: N Σ(E_M − Ē_M)⁴ / {(1/M) Σ_{j=1}^{M} \
-             Σ(E_j − Ē_j)²}² (spec §5.3; Zakrajsek et al. 1994)"
-                .to_string(),
-        ),
-        (
-            "ER",
-            "RMS(d) / RMS(regular), RMS about the mean (standard deviation, as spec §5.1), so \
-             the DC of the regular signal does not enter (spec §5.3; Swansson 1980)"
-                .to_string(),
-        ),
-        (
-            "SLF",
-            format!(
-                "[A({}) + A({})] / RMS(TSA), first-order sidebands of the first mesh harmonic, \
-                 RMS about the mean (spec §5.3; MATLAB gearConditionMetrics)",
-                z - 1,
-                z + 1
-            ),
-        ),
-        (
-            "SI",
-            format!(
-                "[A({}) + A({})] / 2 (spec §5.3; MATLAB gearConditionMetrics)",
-                z - 1,
-                z + 1
-            ),
-        ),
-        (
-            "degenerate inputs",
-            "an indicator whose denominator is zero (e.g. a zero signal) is NaN (JSON null); \
-             records shorter than one revolution or not whole revolutions are errors"
-                .to_string(),
-        ),
-    ]
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -712,7 +587,6 @@ mod tests {
                 .mesh_harmonics,
             19
         );
-        assert_eq!(definition_lines(&cfg).len(), 17);
     }
 
     #[test]

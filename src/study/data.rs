@@ -1,11 +1,15 @@
-//! The computed data of one experiment: mesh stiffness of every case, the simulated signals,
-//! noise, residuals, indicators and spectra. Outputs and claims read from here.
+//! The analysis stage of one experiment: mesh stiffness of every case, the simulated signals,
+//! noise, residuals, indicators and spectra, and the contact analyses. Outputs and claims only
+//! read from here.
 
 use super::StudyError;
+use super::metric::{Metric, MetricSource, ScalarMetric, SignalKind};
+use super::plan::Needs;
+use crate::contact::{self, ContactAnalysis, Fig5Cases, Fig5Study};
 use crate::dynamics::{self, Response};
-use crate::experiment::{Experiment, Metric, ScalarMetric, SignalKind};
+use crate::experiment::Experiment;
 use crate::params::CrackState;
-use crate::signal::indicators::{self, Indicator, Indicators};
+use crate::signal::indicators::{self, Indicators};
 use crate::signal::noise::{self, NoisyCase};
 use crate::signal::spectrum::{MinProminence, SpectralPeak, Spectrum, SpectrumAnalyzer};
 use crate::stiffness::{MeshStiffness, PairTableCache, StiffnessModel};
@@ -64,6 +68,10 @@ impl StiffnessCase {
 pub struct SignalCase {
     /// The clean analysed signal y1 − mean(y1) (m).
     pub clean: Arc<Vec<f64>>,
+    /// RMS of the clean signal (m).
+    pub clean_rms: f64,
+    /// Half the peak-to-peak range of the clean signal (m).
+    pub clean_half_range: f64,
     /// Index into `StudyData::responses` of the simulation this case used.
     pub response: usize,
     /// The noisy original and the paper's residual, with the seed and streams used.
@@ -126,13 +134,16 @@ pub struct StudyData<'a> {
     /// `signals[sweep][case]`, empty when the experiment needs no dynamics.
     pub signals: Vec<Vec<SignalCase>>,
     pub analyzer: Option<SpectrumAnalyzer>,
-    /// Experiment-level numbers (contact ratio …), filled by the outputs that compute them.
-    pub scalars: HashMap<&'static str, f64>,
+    /// Contact analyses by steps per revolution, in the order asked (paper Fig. 4).
+    pub contacts: Vec<(u32, ContactAnalysis)>,
+    /// Fig. 5 studies, in the order asked.
+    pub ratio_studies: Vec<(Fig5Cases, Fig5Study)>,
 }
 
 impl<'a> StudyData<'a> {
-    /// Stiffness of every case (each distinct crack state tabulated once).
-    pub fn new(exp: &'a Experiment, needs_stiffness: bool) -> Result<Self, StudyError> {
+    /// Stiffness of every case (each distinct crack state tabulated once) and the contact
+    /// analyses, as far as `needs` asks.
+    pub fn new(exp: &'a Experiment, needs: &Needs) -> Result<Self, StudyError> {
         let mut data = Self {
             exp,
             model: None,
@@ -141,9 +152,23 @@ impl<'a> StudyData<'a> {
             case_response: Vec::new(),
             signals: Vec::new(),
             analyzer: None,
-            scalars: HashMap::new(),
+            contacts: Vec::new(),
+            ratio_studies: Vec::new(),
         };
-        if !needs_stiffness {
+        let err = |e: contact::ContactError| StudyError::Contact(e.to_string());
+        for &(_, steps) in &needs.contacts {
+            if data.contacts.iter().all(|(s, _)| *s != steps) {
+                let a = contact::analyse_contacts(&exp.pair, steps as usize).map_err(err)?;
+                data.contacts.push((steps, a));
+            }
+        }
+        for cases in &needs.ratio_studies {
+            if data.ratio_studies.iter().all(|(c, _)| c != cases) {
+                let study = contact::fig5_study(&exp.pair, cases).map_err(err)?;
+                data.ratio_studies.push((cases.clone(), study));
+            }
+        }
+        if !needs.stiffness {
             return Ok(data);
         }
         let model = StiffnessModel::new(&exp.pair, &exp.crack_path, &exp.model)?;
@@ -229,7 +254,14 @@ impl<'a> StudyData<'a> {
                             .amplitude(v)
                             .map_err(|e| StudyError::Signal(e.to_string()))
                     };
+                    let (lo, hi) = x
+                        .iter()
+                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                            (a.min(v), b.max(v))
+                        });
                     Ok(SignalCase {
+                        clean_rms: (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt(),
+                        clean_half_range: 0.5 * (hi - lo),
                         clean: x.clone(),
                         response: ri,
                         original: None,
@@ -255,6 +287,31 @@ impl<'a> StudyData<'a> {
         Ok(())
     }
 
+    /// The stiffness model (when the experiment needs stiffness).
+    pub fn model(&self) -> Result<&StiffnessModel, StudyError> {
+        self.model
+            .as_ref()
+            .ok_or_else(|| StudyError::Internal("stiffness model not built".into()))
+    }
+
+    /// The contact analysis at `steps` per revolution.
+    pub fn contact(&self, steps: u32) -> Result<&ContactAnalysis, StudyError> {
+        self.contacts
+            .iter()
+            .find(|(s, _)| *s == steps)
+            .map(|(_, a)| a)
+            .ok_or_else(|| StudyError::Internal(format!("no contact analysis at {steps} steps")))
+    }
+
+    /// The Fig. 5 study of `cases`.
+    pub fn ratio_study(&self, cases: &Fig5Cases) -> Result<&Fig5Study, StudyError> {
+        self.ratio_studies
+            .iter()
+            .find(|(c, _)| c == cases)
+            .map(|(_, s)| s)
+            .ok_or_else(|| StudyError::Internal("no contact ratio study of these cases".into()))
+    }
+
     /// The spectrum peak (amplitude, frequency) of a case in the analysis band.
     pub fn spectral_peak(&self, sweep: usize, case: usize, s: SignalKind) -> Option<(f64, f64)> {
         let band = self.exp.analysis.spectrum_band;
@@ -268,7 +325,7 @@ impl<'a> StudyData<'a> {
     }
 
     /// The peaks of the shaft-order spectrum in `band` (Hz) under the experiment's prominence
-    /// rule (spec §5.2).
+    /// rule (docs/model.md §5.2).
     pub fn band_peaks(
         &self,
         sweep: usize,
@@ -333,7 +390,7 @@ impl DistinctStates {
     }
 }
 
-impl super::claims::MetricSource for StudyData<'_> {
+impl MetricSource for StudyData<'_> {
     fn value(&self, sweep: usize, case: usize, signal: SignalKind, metric: Metric) -> Option<f64> {
         match metric {
             Metric::Indicator(i) => {
@@ -381,37 +438,16 @@ impl super::claims::MetricSource for StudyData<'_> {
         self.band_peaks(sweep, case, signal, band).map(|p| p.len())
     }
 
+    /// The experiment's scalars: from the first contact analysis and Fig. 5 study asked for.
     fn scalar(&self, metric: ScalarMetric) -> Option<f64> {
-        let key = match metric {
-            ScalarMetric::ContactRatio => "contact_ratio",
-            ScalarMetric::ContactRatioFormula => "contact_ratio_formula",
-            ScalarMetric::ContactRatioStudyMaxErrorPercent => {
-                "contact_ratio_study_max_error_percent"
-            }
-        };
-        self.scalars.get(key).copied()
+        let ratio = || self.contacts.first().map(|(_, a)| &a.ratio);
+        match metric {
+            ScalarMetric::ContactRatio => ratio().map(|r| r.code),
+            ScalarMetric::ContactRatioFormula => ratio().map(|r| r.formula),
+            ScalarMetric::ContactRatioStudyMaxErrorPercent => self
+                .ratio_studies
+                .first()
+                .map(|(_, s)| crate::units::to_percent(s.max_relative_error())),
+        }
     }
-}
-
-/// The eight-indicator lines under a time-signal panel, as the paper prints them (Fig. 22).
-pub fn indicator_notes(ind: &Indicators) -> Vec<String> {
-    use crate::format::{fixed, paper_sci};
-    let g = |i: Indicator| i.get(ind);
-    vec![
-        format!(
-            "Peak = {}   RMS = {}   KU = {}   CF = {}",
-            paper_sci(g(Indicator::Peak)),
-            paper_sci(g(Indicator::Rms)),
-            fixed(g(Indicator::Ku), 2),
-            fixed(g(Indicator::Cf), 2)
-        ),
-        format!(
-            "SF = {}   IF = {}   Talaf = {}   Thikat = {}   (CF_std = max|x|/RMS = {})",
-            fixed(g(Indicator::Sf), 2),
-            fixed(g(Indicator::If), 2),
-            fixed(g(Indicator::Talaf), 2),
-            fixed(g(Indicator::Thikat), 2),
-            fixed(g(Indicator::CfStd), 2)
-        ),
-    ]
 }

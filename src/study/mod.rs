@@ -1,25 +1,33 @@
-//! Runs one experiment: the physics chain for every case, then its figures, tables and claims
-//! as plain results. Measurement (physics), analysis (here) and reporting (`report`) stay apart.
+//! Runs one experiment: a preflight of what it asks for ([`plan`], [`preflight`]), the analysis
+//! stage (the physics chain for every case and every analysis the outputs and claims need,
+//! [`data`]), then the figures, tables and claims as plain results, built from the analysed data
+//! only. Measurement (physics), analysis (here) and reporting (`report`) stay apart.
 
-pub mod claims;
-mod contact;
-pub mod data;
+mod claims;
+mod data;
+mod metric;
 mod outputs;
+mod plan;
+mod preflight;
 
-use crate::experiment::{Experiment, OutputKind};
+use crate::experiment::{self, Experiment, InputError};
 use crate::format;
 use crate::params::{
     AngleRatio, CrackModel, CrackOrientation, Elasticity, FrictionLoad, InitialConditions,
     RootAngle, UncutSections,
 };
-use crate::results::{Assumption, ExperimentResult, Flag, FlagLevel};
+use crate::results::{Assumption, ExperimentResult, Flag, FlagLevel, ParameterRow};
 use crate::units;
 use data::StudyData;
+use plan::Plan;
+use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 /// Why an experiment could not be computed.
 #[derive(Debug, thiserror::Error)]
 pub enum StudyError {
+    #[error("{0}")]
+    Input(#[from] InputError),
     #[error("stiffness: {0}")]
     Stiffness(#[from] crate::stiffness::StiffnessError),
     #[error("dynamics of case `{case}`: {source}")]
@@ -56,22 +64,22 @@ impl std::ops::AddAssign for Timings {
     }
 }
 
-/// Number of simulations an experiment runs (one per distinct crack state), for progress bars.
-pub fn simulation_count(exp: &Experiment) -> usize {
-    if !exp.needs_dynamics() {
-        return 0;
+/// Loads and validates experiment files, with the preflight of the physical models (the
+/// `check` command refuses what this refuses); ids must be unique.
+pub fn load_all(paths: &[PathBuf]) -> Result<Vec<Experiment>, InputError> {
+    let exps = experiment::load_all(paths)?;
+    for e in &exps {
+        Plan::new(e)?;
     }
-    data::DistinctStates::of(exp).first.len()
+    Ok(exps)
 }
 
-fn needs_stiffness(exp: &Experiment) -> bool {
-    !exp.sweeps.is_empty()
-        || exp.outputs.iter().any(|o| {
-            matches!(
-                o.kind,
-                OutputKind::ToothDrawing { .. } | OutputKind::StiffnessRatio { .. }
-            )
-        })
+/// Number of simulations an experiment runs (one per distinct crack state), for progress bars.
+pub fn simulation_count(exp: &Experiment) -> usize {
+    match Plan::new(exp) {
+        Ok(p) if p.needs.dynamics => data::DistinctStates::of(exp).first.len(),
+        _ => 0,
+    }
 }
 
 /// Computes an experiment; `tick` is called once per finished simulation.
@@ -79,11 +87,12 @@ pub fn run(
     exp: &Experiment,
     tick: &(dyn Fn() + Sync),
 ) -> Result<(ExperimentResult, Timings), StudyError> {
+    let plan = Plan::new(exp)?;
     let mut t = Timings::default();
     let start = Instant::now();
-    let mut data = StudyData::new(exp, needs_stiffness(exp))?;
+    let mut data = StudyData::new(exp, &plan.needs)?;
     t.stiffness = start.elapsed();
-    if exp.needs_dynamics() {
+    if plan.needs.dynamics {
         let start = Instant::now();
         data.simulate(tick)?;
         t.dynamics = start.elapsed();
@@ -91,17 +100,25 @@ pub fn run(
         data.analyse()?;
         t.signals = start.elapsed();
     }
+    // the outputs' own analysis steps, then the builds, which only read
+    let start = Instant::now();
+    let analysed = plan
+        .outputs
+        .iter()
+        .map(|o| o.analyse(&data))
+        .collect::<Result<Vec<_>, _>>()?;
+    t.signals += start.elapsed();
     let start = Instant::now();
     let mut figures = Vec::new();
     let mut tables = Vec::new();
-    for o in &exp.outputs {
-        let b = outputs::build(&mut data, o)?;
+    for (o, a) in plan.outputs.iter().zip(analysed) {
+        let b = o.build(&data, a)?;
         figures.extend(b.figures);
         tables.extend(b.tables);
     }
     t.outputs = start.elapsed();
     let start = Instant::now();
-    let claims = exp
+    let claims = plan
         .claims
         .iter()
         .map(|c| claims::evaluate(c, &data))
@@ -116,7 +133,15 @@ pub fn run(
             .file_name()
             .map(|n| format!("experiments/{}", n.to_string_lossy()))
             .unwrap_or_default(),
-        parameters: exp.parameters.clone(),
+        parameters: exp
+            .parameters
+            .iter()
+            .map(|p| ParameterRow {
+                field: p.field.clone(),
+                value: p.value.clone(),
+                origin: p.origin.clone(),
+            })
+            .collect(),
         assumptions: assumptions(exp),
         flags: flags(&data),
         figures,

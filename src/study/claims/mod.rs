@@ -1,0 +1,253 @@
+//! The scorecard: each of the paper's claims, decided from our numbers with the check the
+//! experiment file states, one file per claim kind. A claim that does not hold is reported as
+//! differing, with the evidence.
+//!
+//! Adding a kind: a new file here implementing [`ClaimKind`], and one line in `registry!` below
+//! (see docs/extending.md).
+
+use super::metric::{Metric, MetricSource, Quantity, SignalKind};
+use super::plan::Needs;
+use crate::experiment::{Experiment, InputError, Item, ItemCheck, hint_names};
+use crate::format;
+use crate::results::{Claim, Verdict};
+use serde::Deserialize;
+use serde::de::DeserializeOwned;
+
+/// The fields every claim has, as written.
+#[derive(Debug, Clone, Deserialize)]
+pub struct Head {
+    pub id: String,
+    pub statement: String,
+    pub paper_figure: Option<String>,
+    pub paper_value: Option<String>,
+}
+
+/// One claim produced by a kind (the `values` kind produces one per expected value).
+pub struct Parsed<K> {
+    pub id: String,
+    pub statement: String,
+    pub paper_value: String,
+    pub check: K,
+}
+
+impl Head {
+    /// The single claim of this item, with the written `paper_value` or `default`.
+    pub fn one<K>(&self, check: K, default: impl FnOnce() -> String) -> Vec<Parsed<K>> {
+        vec![Parsed {
+            id: self.id.clone(),
+            statement: self.statement.trim().to_string(),
+            paper_value: self.paper_value.clone().unwrap_or_else(default),
+            check,
+        }]
+    }
+}
+
+/// One claim kind.
+pub trait ClaimKind: Sized {
+    /// The YAML name (`kind: …`).
+    const NAME: &'static str;
+    /// Whether the kind takes `paper_value` (the others state the paper's value themselves).
+    const PAPER_VALUE: bool;
+    /// The kind's own YAML fields (besides `kind`, `id`, `statement`, `paper_figure`,
+    /// `paper_value`).
+    type Raw: DeserializeOwned;
+    /// The typed checks, validated against the experiment.
+    fn validate(
+        raw: Self::Raw,
+        head: &Head,
+        cx: &ItemCheck,
+    ) -> Result<Vec<Parsed<Self>>, InputError>;
+    /// What the analysis stage must compute for it.
+    fn needs(&self, n: &mut Needs);
+    /// (observed, holds), or None when a number is missing.
+    fn decide(&self, src: &dyn MetricSource) -> Option<(String, bool)>;
+}
+
+/// Declares the kinds: one line each, in the order their names are listed in hints.
+macro_rules! registry {
+    ($($module:ident :: $ty:ident),* $(,)?) => {
+        $(pub mod $module;)*
+
+        /// The check that decides a claim.
+        #[derive(Debug, Clone, PartialEq)]
+        pub enum Check { $($ty($module::$ty),)* }
+
+        const NAMES: &[&str] = &[$(<$module::$ty as ClaimKind>::NAME,)*];
+
+        fn parse_kind(item: &Item, cx: &ItemCheck) -> Result<(Head, Vec<Parsed<Check>>), InputError> {
+            $(if item.kind == <$module::$ty as ClaimKind>::NAME {
+                let (head, parsed) = parse::<$module::$ty>(item, cx)?;
+                let parsed = parsed.into_iter().map(|p| Parsed {
+                    id: p.id, statement: p.statement, paper_value: p.paper_value,
+                    check: Check::$ty(p.check),
+                }).collect();
+                return Ok((head, parsed));
+            })*
+            Err(cx.err(
+                "kind",
+                format!("unknown claim kind `{}`", item.kind),
+                Some(hint_names(&item.kind, NAMES)),
+            ))
+        }
+
+        impl Check {
+            pub fn needs(&self, n: &mut Needs) {
+                match self { $(Check::$ty(k) => k.needs(n),)* }
+            }
+            fn decide(&self, src: &dyn MetricSource) -> Option<(String, bool)> {
+                match self { $(Check::$ty(k) => k.decide(src),)* }
+            }
+        }
+    };
+}
+
+registry! {
+    monotonic::Monotonic,
+    values::Values,
+    scalar::Scalar,
+    ranking::Ranking,
+    constant::Constant,
+    fit::Fit,
+    slope::Slope,
+    compare::Compare,
+    versus_healthy::VersusHealthy,
+    rise_then_fall::RiseThenFall,
+    peak_count::PeakCount,
+}
+
+/// One claim of the paper to check.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClaimSpec {
+    pub id: String,
+    pub statement: String,
+    pub paper_figure: Option<String>,
+    /// What the paper states (shown beside our value).
+    pub paper_value: String,
+    pub check: Check,
+    /// Index of its item in the experiment's `claims:`.
+    pub item: usize,
+}
+
+fn parse<K: ClaimKind>(item: &Item, cx: &ItemCheck) -> Result<(Head, Vec<Parsed<K>>), InputError> {
+    let mut skip = vec!["id", "statement", "paper_figure"];
+    let mut common = serde_yaml::Mapping::new();
+    if K::PAPER_VALUE {
+        skip.push("paper_value");
+    }
+    for k in &skip {
+        if let Some(v) = item.body.get(*k) {
+            common.insert((*k).into(), v.clone());
+        }
+    }
+    let head: Head = cx.parse(
+        &Item {
+            field: item.field.clone(),
+            kind: item.kind.clone(),
+            body: common,
+        },
+        &[],
+    )?;
+    let raw: K::Raw = cx.parse(item, &skip)?;
+    let parsed = K::validate(raw, &head, cx)?;
+    Ok((head, parsed))
+}
+
+/// Every claim of an experiment, validated; ids are unique.
+pub fn parse_all(exp: &Experiment) -> Result<Vec<ClaimSpec>, InputError> {
+    let mut out: Vec<ClaimSpec> = Vec::new();
+    for (i, item) in exp.claims.iter().enumerate() {
+        let cx = ItemCheck::new(exp, item);
+        let (head, parsed) = parse_kind(item, &cx)?;
+        for p in parsed {
+            cx.id(&p.id, "id")?;
+            if out.iter().any(|x| x.id == p.id) {
+                return Err(cx.err("id", format!("duplicate claim id `{}`", p.id), None));
+            }
+            out.push(ClaimSpec {
+                id: p.id,
+                statement: p.statement,
+                paper_figure: head.paper_figure.clone(),
+                paper_value: p.paper_value,
+                check: p.check,
+                item: i,
+            });
+        }
+    }
+    Ok(out)
+}
+
+const MISSING: &str = "not available (the metric could not be computed for these cases)";
+
+/// Decides one claim.
+pub fn evaluate(spec: &ClaimSpec, src: &dyn MetricSource) -> Claim {
+    let (observed, ok) = spec
+        .check
+        .decide(src)
+        .unwrap_or_else(|| (MISSING.to_string(), false));
+    Claim {
+        id: spec.id.clone(),
+        statement: spec.statement.clone(),
+        paper_figure: spec.paper_figure.clone(),
+        paper_value: spec.paper_value.clone(),
+        observed,
+        verdict: if ok {
+            Verdict::Agrees
+        } else {
+            Verdict::Differs
+        },
+    }
+}
+
+/// Comparison relation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Relation {
+    Greater,
+    Less,
+}
+
+impl Relation {
+    pub fn holds(self, a: f64, b: f64) -> bool {
+        match self {
+            Relation::Greater => a > b,
+            Relation::Less => a < b,
+        }
+    }
+}
+
+/// The signal of a claim: the residual unless stated.
+pub fn signal(s: Option<SignalKind>) -> SignalKind {
+    s.unwrap_or(SignalKind::Residual)
+}
+
+/// Asks for the simulation when any of the metrics needs a signal.
+pub fn need_metrics(n: &mut Needs, metrics: &[Metric]) {
+    if metrics.iter().any(Metric::needs_signal) {
+        n.dynamics = true;
+    }
+}
+
+/// A metric over a range of cases as the quantity `q`.
+pub fn series(
+    src: &dyn MetricSource,
+    sweep: usize,
+    signal: SignalKind,
+    m: Metric,
+    q: Quantity,
+    range: std::ops::RangeInclusive<usize>,
+) -> Option<Vec<f64>> {
+    range
+        .map(|c| src.quantity(sweep, c, signal, m, q))
+        .collect()
+}
+
+/// "a, b, c" of numbers.
+pub fn list(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| format::num(*x))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+#[cfg(test)]
+mod tests;

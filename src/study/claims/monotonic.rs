@@ -1,0 +1,105 @@
+//! `monotonic`: the metrics rise (or fall) monotonically over a range of cases.
+
+use super::{ClaimKind, Head, Parsed, list, need_metrics, series, signal};
+use crate::experiment::{InputError, ItemCheck};
+use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
+use crate::study::plan::Needs;
+use serde::Deserialize;
+
+/// Direction of a monotonic trend.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Direction {
+    Increasing,
+    Decreasing,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Raw {
+    sweep: String,
+    signal: Option<SignalKind>,
+    metrics: Vec<String>,
+    direction: Direction,
+    from_case: Option<usize>,
+    to_case: Option<usize>,
+    tolerance_percent: Option<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Monotonic {
+    pub sweep: usize,
+    pub signal: SignalKind,
+    pub metrics: Vec<Metric>,
+    pub direction: Direction,
+    pub from_case: usize,
+    pub to_case: usize,
+    /// A step against the direction by at most this fraction of the previous value is allowed.
+    pub tolerance: f64,
+}
+
+impl ClaimKind for Monotonic {
+    const NAME: &'static str = "monotonic";
+    const PAPER_VALUE: bool = true;
+    type Raw = Raw;
+
+    fn validate(raw: Raw, head: &Head, cx: &ItemCheck) -> Result<Vec<Parsed<Self>>, InputError> {
+        let s = cx.sweep(&raw.sweep, "sweep")?;
+        let (a, b) = cx.range(s, raw.from_case, raw.to_case)?;
+        let word = match raw.direction {
+            Direction::Increasing => "rise",
+            Direction::Decreasing => "fall",
+        };
+        let check = Monotonic {
+            sweep: s,
+            signal: signal(raw.signal),
+            metrics: metric::metrics(cx, &raw.metrics, "metrics")?,
+            direction: raw.direction,
+            from_case: a,
+            to_case: b,
+            tolerance: cx.tolerance(raw.tolerance_percent, "tolerance_percent")?,
+        };
+        Ok(head.one(check, || format!("{} {word}", raw.metrics.join(", "))))
+    }
+
+    fn needs(&self, n: &mut Needs) {
+        need_metrics(n, &self.metrics);
+    }
+
+    fn decide(&self, src: &dyn MetricSource) -> Option<(String, bool)> {
+        let mut parts = Vec::new();
+        let mut all = true;
+        for &m in &self.metrics {
+            let v = series(
+                src,
+                self.sweep,
+                self.signal,
+                m,
+                Quantity::Value,
+                self.from_case..=self.to_case,
+            )?;
+            // a step counts as a violation when it goes the wrong way by more than the tolerance
+            let bad = v.windows(2).position(|w| {
+                let allowed = self.tolerance * w[0].abs();
+                match self.direction {
+                    Direction::Increasing => w[1] < w[0] - allowed,
+                    Direction::Decreasing => w[1] > w[0] + allowed,
+                }
+            });
+            match bad {
+                None => parts.push(format!("{}: {}", m.label(), list(&v))),
+                Some(k) => {
+                    all = false;
+                    parts.push(format!(
+                        "{}: {} (not monotonic: case {} → {})",
+                        m.label(),
+                        list(&v),
+                        self.from_case + k,
+                        self.from_case + k + 1
+                    ));
+                }
+            }
+        }
+        Some((parts.join("; "), all))
+    }
+}

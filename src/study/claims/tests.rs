@@ -1,0 +1,200 @@
+//! The claim kinds against a fake [`MetricSource`].
+
+use super::constant::Constant;
+use super::fit::Fit;
+use super::monotonic::{Direction, Monotonic};
+use super::peak_count::PeakCount;
+use super::ranking::{Aggregate, Rank, Ranking};
+use super::rise_then_fall::RiseThenFall;
+use super::scalar::{Bound, Scalar};
+use super::values::Values;
+use super::*;
+use crate::signal::indicators::Indicator;
+use crate::study::metric::ScalarMetric;
+
+/// One sweep; KU rises, SF falls, RMS is constant after case 2.
+struct Fake;
+
+impl MetricSource for Fake {
+    fn value(&self, _s: usize, c: usize, _sig: SignalKind, m: Metric) -> Option<f64> {
+        let c = c as f64;
+        Some(match m {
+            Metric::Indicator(Indicator::Ku) => 3.0 + c * c,
+            Metric::Indicator(Indicator::Sf) => 1.3 - 0.01 * c,
+            Metric::Indicator(Indicator::Rms) => {
+                if c < 2.0 {
+                    1.0 + c
+                } else {
+                    3.0
+                }
+            }
+            Metric::Indicator(Indicator::Peak) => [1.0, 3.0, 2.0, 1.5][c as usize],
+            _ => return None,
+        })
+    }
+    fn case_count(&self, _s: usize) -> usize {
+        4
+    }
+    fn x(&self, _s: usize, c: usize) -> f64 {
+        c as f64
+    }
+    fn sweep_id(&self, _s: usize) -> &str {
+        "s"
+    }
+    fn cracked_teeth(&self, _s: usize, c: usize) -> usize {
+        c
+    }
+    fn peak_count(&self, _s: usize, c: usize, _sig: SignalKind, _b: [f64; 2]) -> Option<usize> {
+        Some(if c == 3 { 2 } else { c })
+    }
+    fn scalar(&self, _m: ScalarMetric) -> Option<f64> {
+        Some(1.6326)
+    }
+}
+
+fn claim(check: Check) -> Verdict {
+    evaluate(
+        &ClaimSpec {
+            id: "c".into(),
+            statement: "s".into(),
+            paper_figure: None,
+            paper_value: String::new(),
+            check,
+            item: 0,
+        },
+        &Fake,
+    )
+    .verdict
+}
+
+const KU: Metric = Metric::Indicator(Indicator::Ku);
+const SF: Metric = Metric::Indicator(Indicator::Sf);
+const RMS: Metric = Metric::Indicator(Indicator::Rms);
+const PEAK: Metric = Metric::Indicator(Indicator::Peak);
+const R: SignalKind = SignalKind::Residual;
+
+fn mono(metrics: Vec<Metric>, direction: Direction) -> Check {
+    Check::Monotonic(Monotonic {
+        sweep: 0,
+        signal: R,
+        metrics,
+        direction,
+        from_case: 0,
+        to_case: 3,
+        tolerance: 0.0,
+    })
+}
+
+#[test]
+fn monotonic_agrees_and_differs() {
+    assert_eq!(
+        claim(mono(vec![KU], Direction::Increasing)),
+        Verdict::Agrees
+    );
+    assert_eq!(
+        claim(mono(vec![KU, SF], Direction::Increasing)),
+        Verdict::Differs
+    );
+    assert_eq!(
+        claim(mono(vec![SF], Direction::Decreasing)),
+        Verdict::Agrees
+    );
+}
+
+#[test]
+fn value_claims_use_the_relative_tolerance() {
+    let v = |expected, tolerance| {
+        Check::Values(Values {
+            sweep: 0,
+            case: 3,
+            signal: R,
+            metric: KU,
+            quantity: Quantity::Value,
+            expected,
+            tolerance,
+        })
+    };
+    assert_eq!(claim(v(12.0, 0.0)), Verdict::Agrees);
+    assert_eq!(claim(v(10.0, 0.25)), Verdict::Agrees);
+    assert_eq!(claim(v(10.0, 0.1)), Verdict::Differs);
+}
+
+#[test]
+fn ranking_constant_rise_fall_and_peaks() {
+    let rank = |expected, r| {
+        Check::Ranking(Ranking {
+            sweep: 0,
+            signal: R,
+            quantity: Quantity::PercentChange,
+            candidates: vec![KU, SF, RMS],
+            expected,
+            rank: r,
+            aggregate: Aggregate::MaxAbs,
+            from_case: 1,
+            to_case: 3,
+        })
+    };
+    assert_eq!(claim(rank(KU, Rank::Largest)), Verdict::Agrees);
+    assert_eq!(claim(rank(SF, Rank::Smallest)), Verdict::Agrees);
+    assert_eq!(claim(rank(RMS, Rank::Smallest)), Verdict::Differs);
+    let constant = |from_case| {
+        Check::Constant(Constant {
+            sweep: 0,
+            signal: R,
+            metric: RMS,
+            from_case,
+            to_case: 3,
+            tolerance: 0.01,
+        })
+    };
+    assert_eq!(claim(constant(2)), Verdict::Agrees);
+    assert_eq!(claim(constant(0)), Verdict::Differs);
+    let rtf = |m| {
+        Check::RiseThenFall(RiseThenFall {
+            sweep: 0,
+            signal: R,
+            metrics: vec![m],
+            from_case: 0,
+        })
+    };
+    assert_eq!(claim(rtf(PEAK)), Verdict::Agrees);
+    assert_eq!(claim(rtf(KU)), Verdict::Differs);
+    let pc = |cases| {
+        Check::PeakCount(PeakCount {
+            sweep: 0,
+            signal: R,
+            band: [4e3, 5e3],
+            cases,
+        })
+    };
+    assert_eq!(claim(pc(vec![1, 2])), Verdict::Agrees);
+    assert_eq!(claim(pc(vec![1, 2, 3])), Verdict::Differs);
+}
+
+#[test]
+fn fits_and_scalars() {
+    let fit = |degree, min_r2| {
+        Check::Fit(Fit {
+            sweep: 0,
+            signal: R,
+            metric: KU,
+            quantity: Quantity::Value,
+            degree,
+            min_r2,
+            from_case: 0,
+        })
+    };
+    assert_eq!(claim(fit(2, 0.999)), Verdict::Agrees);
+    assert_eq!(claim(fit(1, 0.999)), Verdict::Differs);
+    let s = |expected, tolerance| {
+        Check::Scalar(Scalar {
+            metric: ScalarMetric::ContactRatio,
+            bound: Bound::Near {
+                expected,
+                tolerance,
+            },
+        })
+    };
+    assert_eq!(claim(s(1.63, 0.005)), Verdict::Agrees);
+    assert_eq!(claim(s(1.5, 0.005)), Verdict::Differs);
+}

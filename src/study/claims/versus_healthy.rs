@@ -1,0 +1,80 @@
+//! `versus_healthy`: metrics at some cases relative to the healthy case 0.
+
+use super::{ClaimKind, Head, Parsed, Relation, list, need_metrics, signal};
+use crate::experiment::{InputError, ItemCheck};
+use crate::format;
+use crate::study::metric::{self, Metric, MetricSource, SignalKind};
+use crate::study::plan::Needs;
+use serde::Deserialize;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Raw {
+    sweep: String,
+    signal: Option<SignalKind>,
+    metrics: Vec<String>,
+    cases: Vec<usize>,
+    relation: Relation,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct VersusHealthy {
+    pub sweep: usize,
+    pub signal: SignalKind,
+    pub metrics: Vec<Metric>,
+    pub cases: Vec<usize>,
+    pub relation: Relation,
+}
+
+impl ClaimKind for VersusHealthy {
+    const NAME: &'static str = "versus_healthy";
+    const PAPER_VALUE: bool = true;
+    type Raw = Raw;
+
+    fn validate(raw: Raw, head: &Head, cx: &ItemCheck) -> Result<Vec<Parsed<Self>>, InputError> {
+        let s = cx.sweep(&raw.sweep, "sweep")?;
+        let cases = cx.cases(s, &raw.cases, "cases")?;
+        let check = VersusHealthy {
+            sweep: s,
+            signal: signal(raw.signal),
+            metrics: metric::metrics(cx, &raw.metrics, "metrics")?,
+            cases,
+            relation: raw.relation,
+        };
+        let word = match raw.relation {
+            Relation::Greater => "above",
+            Relation::Less => "below",
+        };
+        Ok(head.one(check, || {
+            format!("{} {word} healthy", raw.metrics.join(", "))
+        }))
+    }
+
+    fn needs(&self, n: &mut Needs) {
+        need_metrics(n, &self.metrics);
+    }
+
+    fn decide(&self, src: &dyn MetricSource) -> Option<(String, bool)> {
+        let mut ok = true;
+        let mut parts = Vec::new();
+        for &m in &self.metrics {
+            let h = src.value(self.sweep, 0, self.signal, m)?;
+            let vals: Vec<f64> = self
+                .cases
+                .iter()
+                .map(|&c| src.value(self.sweep, c, self.signal, m))
+                .collect::<Option<_>>()?;
+            for &v in &vals {
+                ok &= self.relation.holds(v, h);
+            }
+            parts.push(format!(
+                "{}: healthy {}, cases {:?}: {}",
+                m.label(),
+                format::sig(h, 3),
+                self.cases,
+                list(&vals)
+            ));
+        }
+        Some((parts.join("; "), ok))
+    }
+}

@@ -1,0 +1,132 @@
+//! `contact_ratio_study`: contact ratio from the contact analysis and from the formula for
+//! every pair of the study (paper Fig. 5).
+
+use super::{Built, Kind, Labels, Meta, figure, series, table};
+use crate::contact::Fig5Cases;
+use crate::experiment::{InputError, ItemCheck};
+use crate::format;
+use crate::results::{Cell, FigureKind, SeriesStyle};
+use crate::study::StudyError;
+use crate::study::data::StudyData;
+use crate::study::plan::Needs;
+use crate::units;
+use serde::Deserialize;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Raw {
+    pinion_teeth: Vec<u32>,
+    gear_ratios: Vec<u32>,
+    step_margin: Option<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactRatioStudy {
+    cases: Fig5Cases,
+}
+
+impl Kind for ContactRatioStudy {
+    const NAME: &'static str = "contact_ratio_study";
+    const LABELS: Labels = Labels::Both;
+    type Raw = Raw;
+    /// The study is shared with the scalar claims: it lives in [`StudyData`].
+    type Data = ();
+
+    fn validate(raw: Raw, cx: &ItemCheck) -> Result<Self, InputError> {
+        if raw.pinion_teeth.is_empty() || raw.gear_ratios.is_empty() {
+            return Err(cx.err(
+                "pinion_teeth",
+                "pinion_teeth and gear_ratios must not be empty",
+                None,
+            ));
+        }
+        for (k, &zp) in raw.pinion_teeth.iter().enumerate() {
+            cx.int(zp, &format!("pinion_teeth[{k}]"), 5, 1000, "")?;
+        }
+        for (k, &u) in raw.gear_ratios.iter().enumerate() {
+            cx.int(u, &format!("gear_ratios[{k}]"), 1, 50, "")?;
+        }
+        let mut cases = Fig5Cases::paper();
+        cases.pinion_teeth = raw.pinion_teeth;
+        cases.gear_ratios = raw.gear_ratios;
+        if let Some(m) = raw.step_margin {
+            cases.step_margin = cx.num(m, "step_margin", 1.0, 100.0, false)?;
+        }
+        Ok(Self { cases })
+    }
+
+    fn needs(&self, n: &mut Needs) {
+        n.ratio_studies.push(self.cases.clone());
+    }
+
+    fn analyse(&self, _d: &StudyData) -> Result<(), StudyError> {
+        Ok(())
+    }
+
+    fn build(&self, m: &Meta, d: &StudyData, _: ()) -> Result<Built, StudyError> {
+        let cases = &self.cases;
+        let study = d.ratio_study(cases)?;
+        let mut f = figure(
+            m,
+            FigureKind::Chart,
+            "Contact ratio against gear ratio: formula (Eq.) and contact analysis (Code)".into(),
+            "Gear ratio",
+            "Contact ratio",
+        );
+        f.x_range = Some([
+            0.0,
+            10.0f64.max(*cases.gear_ratios.iter().max().unwrap_or(&9) as f64 + 1.0),
+        ]);
+        for &p in &cases.pinion_teeth {
+            let c: Vec<_> = study.cases.iter().filter(|c| c.pinion_teeth == p).collect();
+            let x: Vec<f64> = c.iter().map(|c| c.gear_ratio).collect();
+            f.series.push(series(
+                format!("Eq. (Zp = {p})"),
+                SeriesStyle::Line,
+                x.clone(),
+                c.iter().map(|c| c.formula).collect(),
+            ));
+            f.series.push(series(
+                format!("Code (Zp = {p})"),
+                SeriesStyle::Markers,
+                x,
+                c.iter().map(|c| c.code).collect(),
+            ));
+        }
+        let mut t = table(
+            m,
+            "",
+            "Contact ratio of every case".into(),
+            vec![
+                "Zp".into(),
+                "Zg".into(),
+                "Gear ratio".into(),
+                "Angle steps".into(),
+                "Code".into(),
+                "Eq.".into(),
+                "Relative error (%)".into(),
+            ],
+        );
+        for c in &study.cases {
+            t.rows.push(vec![
+                Cell::Number(c.pinion_teeth as f64),
+                Cell::Number(c.gear_teeth as f64),
+                Cell::Number(c.gear_ratio),
+                Cell::Number(c.steps as f64),
+                Cell::Text(format::sig(c.code, 6)),
+                Cell::Text(format::sig(c.formula, 6)),
+                Cell::Number(units::to_percent(c.relative_error)),
+            ]);
+        }
+        let max = units::to_percent(study.max_relative_error());
+        t.notes.push(format!(
+            "Largest relative error {} % (paper: below 0.2 %). Steps per revolution: the minimum that keeps the counting error Z_p/N below the bound (spec N10), times {}.",
+            format::sig(max, 3),
+            format::num(cases.step_margin)
+        ));
+        Ok(Built {
+            figures: vec![f],
+            tables: vec![t],
+        })
+    }
+}

@@ -1,0 +1,186 @@
+//! `spectrum`: the amplitude spectrum of one case, with its largest peaks labelled and the
+//! peaks of a band counted (paper Figs. 33–40).
+
+use super::{Built, Kind, Labels, Meta, capitalise, figure, series};
+use crate::experiment::{InputError, ItemCheck};
+use crate::format;
+use crate::results::{Annotation, FigureKind, SeriesStyle};
+use crate::signal::spectrum::{BandPeak, MinProminence, SpectralPeak};
+use crate::study::StudyError;
+use crate::study::data::StudyData;
+use crate::study::metric::SignalKind;
+use crate::study::plan::Needs;
+use crate::units;
+use serde::Deserialize;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Raw {
+    sweep: String,
+    case: usize,
+    signal: SignalKind,
+    band_khz: Option<[f64; 2]>,
+    label_peaks: Option<u32>,
+    count_peaks_khz: Option<[f64; 2]>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spectrum {
+    sweep: usize,
+    case: usize,
+    signal: SignalKind,
+    /// Displayed band (Hz).
+    band: [f64; 2],
+    label_peaks: u32,
+    /// Band (Hz) in which peaks are counted.
+    count_band: Option<[f64; 2]>,
+}
+
+/// The peaks the figure marks.
+pub struct Data {
+    /// The largest peaks of the displayed band, at least a fraction of the band apart.
+    labelled: Vec<SpectralPeak>,
+    /// The peak of the analysis band.
+    band_peak: Option<BandPeak>,
+    /// The counted peaks of `count_band`.
+    counted: Option<Vec<SpectralPeak>>,
+}
+
+impl Kind for Spectrum {
+    const NAME: &'static str = "spectrum";
+    const LABELS: Labels = Labels::Figure;
+    type Raw = Raw;
+    type Data = Data;
+
+    fn validate(raw: Raw, cx: &ItemCheck) -> Result<Self, InputError> {
+        let s = cx.sweep(&raw.sweep, "sweep")?;
+        let band = cx.band(raw.band_khz.unwrap_or([0.0, 20.0]), "band_khz")?;
+        let count_band = match raw.count_peaks_khz {
+            Some(b) => Some(cx.band(b, "count_peaks_khz")?),
+            None => None,
+        };
+        let label_peaks = cx.int(raw.label_peaks.unwrap_or(0), "label_peaks", 0, 50, "")?;
+        Ok(Self {
+            sweep: s,
+            case: cx.case(s, raw.case, "case")?,
+            signal: raw.signal,
+            band,
+            label_peaks,
+            count_band,
+        })
+    }
+
+    fn needs(&self, n: &mut Needs) {
+        n.dynamics = true;
+    }
+
+    fn analyse(&self, d: &StudyData) -> Result<Data, StudyError> {
+        let exp = d.exp;
+        let spec = d.signals[self.sweep][self.case].spectrum(self.signal);
+        let band = self.band;
+        let prom = MinProminence::RelativeToBandMax(exp.analysis.peak_prominence_ratio);
+        let mut labelled: Vec<SpectralPeak> = Vec::new();
+        if self.label_peaks > 0 {
+            // the largest peaks, at least a fraction of the band apart so that each label
+            // marks a distinct peak rather than a neighbouring shaft harmonic
+            let min_sep = (band[1] - band[0]) / (2.0 * self.label_peaks as f64);
+            let mut all = spec.peaks(band[0], band[1], prom);
+            all.sort_by(|a, b| b.amplitude.total_cmp(&a.amplitude));
+            for p in all {
+                if labelled.len() < self.label_peaks as usize
+                    && labelled
+                        .iter()
+                        .all(|c| (c.frequency - p.frequency).abs() >= min_sep)
+                {
+                    labelled.push(p);
+                }
+            }
+            labelled.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
+        }
+        let ab = exp.analysis.spectrum_band;
+        Ok(Data {
+            labelled,
+            band_peak: spec.band_peak(ab[0], ab[1]),
+            counted: self
+                .count_band
+                .map(|cb| d.band_peaks(self.sweep, self.case, self.signal, cb).unwrap_or_default()),
+        })
+    }
+
+    fn build(&self, m: &Meta, d: &StudyData, data: Data) -> Result<Built, StudyError> {
+        let exp = d.exp;
+        let sw = &exp.sweeps[self.sweep];
+        let spec = d.signals[self.sweep][self.case].spectrum(self.signal);
+        let band = self.band;
+        let bins = spec.bins_in(band[0], band[1]);
+        let mut f = figure(
+            m,
+            FigureKind::Spectrum,
+            format!(
+                "Spectrum of the {} signal — {}, {}",
+                self.signal.word(),
+                sw.label,
+                sw.cases[self.case].label
+            ),
+            "Frequency (kHz)",
+            "Amplitude (µm)",
+        );
+        f.series.push(series(
+            format!("{} spectrum", capitalise(self.signal.word())),
+            SeriesStyle::Line,
+            bins.clone()
+                .map(|k| units::to_khz(spec.frequency(k)))
+                .collect(),
+            bins.map(|k| units::to_um(spec.amplitude[k])).collect(),
+        ));
+        f.x_range = Some([units::to_khz(band[0]), units::to_khz(band[1])]);
+        let shaft = exp.operating.shaft_frequency;
+        for p in &data.labelled {
+            let h = p.harmonic(shaft);
+            f.annotations.push(Annotation {
+                x: units::to_khz(p.frequency),
+                y: units::to_um(p.amplitude),
+                text: format!(
+                    "{} kHz = {}×{} Hz: {} µm",
+                    format::sig(units::to_khz(p.frequency), 4),
+                    h.order,
+                    format::num(shaft),
+                    format::sig(units::to_um(p.amplitude), 2)
+                ),
+            });
+        }
+        if let Some(bp) = &data.band_peak {
+            let ab = exp.analysis.spectrum_band;
+            f.notes.push(format!(
+                "Peak of the spectrum in {}–{} kHz: {} µm at {} kHz. Single-sided amplitude 2|X|/N of the {}-sample record, no window, Δf = {} Hz.",
+                format::num(units::to_khz(ab[0])),
+                format::num(units::to_khz(ab[1])),
+                format::sig(units::to_um(bp.amplitude), 3),
+                format::sig(units::to_khz(bp.frequency), 4),
+                spec.n,
+                format::num(spec.df())
+            ));
+        }
+        if let (Some(cb), Some(peaks)) = (self.count_band, &data.counted) {
+            for (k, p) in peaks.iter().enumerate() {
+                f.annotations.push(Annotation {
+                    x: units::to_khz(p.frequency),
+                    y: units::to_um(p.amplitude),
+                    text: format!("({})", k + 1),
+                });
+            }
+            f.notes.push(format!(
+                "{} peaks in {}–{} kHz: local maxima of the shaft-order spectrum (the bins at multiples of the shaft frequency) with a prominence (as scipy defines it) of at least {} % of the band's largest shaft-order amplitude; {} cracked teeth.",
+                peaks.len(),
+                format::num(units::to_khz(cb[0])),
+                format::num(units::to_khz(cb[1])),
+                format::num(units::to_percent(exp.analysis.peak_prominence_ratio)),
+                sw.cases[self.case].cracks.cracked_teeth()
+            ));
+        }
+        Ok(Built {
+            figures: vec![f],
+            tables: Vec::new(),
+        })
+    }
+}

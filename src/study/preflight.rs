@@ -1,0 +1,143 @@
+//! Checks of an experiment against the validity of the physical models (pair geometry, contact
+//! step count, crack model, sampling), run after loading and before any computation, so that
+//! `check` catches them. Every error is located at the field that asks for the invalid case.
+
+use super::plan::Needs;
+use crate::experiment::{Experiment, InputError};
+use crate::format;
+use crate::geometry::MeshGeometry;
+use crate::params::CrackState;
+use crate::stiffness::{PairTableCache, StiffnessModel};
+use crate::units;
+
+/// The pair must be a valid standard pair (docs/model.md §1.3): one message naming the violated
+/// condition.
+pub fn pair(exp: &Experiment) -> Result<MeshGeometry, InputError> {
+    MeshGeometry::new(&exp.pair, exp.model.root_angle).map_err(|e| {
+        let field = if e.to_string().starts_with("pinion") {
+            "gear_pair.pinion"
+        } else if e.to_string().starts_with("gear:") {
+            "gear_pair.gear"
+        } else {
+            "gear_pair"
+        };
+        exp.error(
+            field,
+            format!("experiment `{}`: {e}", exp.id),
+            Some("the paper's pair is 25/30 teeth, module 2 mm, 20°".into()),
+        )
+    })
+}
+
+/// Every model-validity condition of what the experiment asks for.
+pub fn models(exp: &Experiment, mesh: &MeshGeometry, needs: &Needs) -> Result<(), InputError> {
+    contact_steps(exp, mesh, needs)?;
+    if !needs.stiffness {
+        return Ok(());
+    }
+    let model = StiffnessModel::new(&exp.pair, &exp.crack_path, &exp.model).map_err(|e| {
+        exp.error(
+            "gear_pair",
+            format!("experiment `{}`, pair {}/{}: {e}", exp.id, exp.pair.pinion.teeth, exp.pair.gear.teeth),
+            Some("the stiffness model needs the paper's kind of tooth: fillet top below the base circle (about Z ≤ 41 for 20° full depth)".into()),
+        )
+    })?;
+    cracks(exp, &model, needs)?;
+    if needs.dynamics {
+        sampling(exp, mesh, &model)?;
+    }
+    Ok(())
+}
+
+/// The angle step of the contact analysis must keep the counting error under 0.2 %
+/// (docs/model.md N10).
+fn contact_steps(exp: &Experiment, mesh: &MeshGeometry, needs: &Needs) -> Result<(), InputError> {
+    let zp = exp.pair.pinion.teeth;
+    let cr = mesh.contact_ratio();
+    for (field, steps) in &needs.contacts {
+        let need = crate::contact::minimum_steps(zp, cr);
+        if (*steps as usize) < need {
+            return Err(exp.error(
+                field,
+                format!(
+                    "experiment `{}`: {steps} steps per revolution (step {}°) allow a counting error of up to {} % of the contact ratio, above the paper's 0.2 % bound",
+                    exp.id,
+                    format::sig(360.0 / *steps as f64, 3),
+                    format::sig(
+                        100.0 * crate::contact::relative_error_bound(zp, cr, *steps as usize),
+                        3
+                    )
+                ),
+                Some(format!(
+                    "use at least {need} steps (a step of at most {}°): the error of the mean is at most Z_p/N = {zp}/N (docs/model.md N10)",
+                    format::sig(360.0 / need as f64, 3)
+                )),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Every crack length the experiment asks the stiffness model for must lie inside the crack
+/// model's validity (docs/model.md P12).
+fn cracks(exp: &Experiment, model: &StiffnessModel, needs: &Needs) -> Result<(), InputError> {
+    let mut asks: Vec<(String, f64)> = Vec::new();
+    for (i, s) in exp.sweeps.iter().enumerate() {
+        for c in &s.cases {
+            for &q in c.cracks.lengths.iter().filter(|&&q| q > 0.0) {
+                asks.push((format!("sweeps[{i}]"), q));
+            }
+        }
+    }
+    asks.extend(needs.cracks.iter().cloned());
+    for (field, q) in asks {
+        let v = model
+            .crack_validity(q)
+            .map_err(|e| exp.error(&field, format!("experiment `{}`: {e}", exp.id), None))?;
+        if let Some(reason) = v.refused {
+            return Err(exp.error(
+                &field,
+                format!(
+                    "experiment `{}`: crack of {} mm (CLP {} %) is outside the validity of the {:?} crack model: {reason}",
+                    exp.id,
+                    format::num(units::to_mm(q)),
+                    format::num(v.clp),
+                    exp.model.crack_model
+                ),
+                Some("use a shorter crack, or `model.crack_model: oblique`".into()),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// RK4 at the sample rate must resolve the stiffest state, the healthy pair.
+fn sampling(
+    exp: &Experiment,
+    mesh: &MeshGeometry,
+    model: &StiffnessModel,
+) -> Result<(), InputError> {
+    let table = model
+        .mesh_stiffness(
+            &CrackState::healthy(exp.pair.pinion.teeth),
+            exp.simulation.stiffness_grid_points,
+            &mut PairTableCache::new(),
+        )
+        .map_err(|e| exp.error("gear_pair", format!("experiment `{}`: {e}", exp.id), None))?;
+    let kmax = (0..3600)
+        .map(|i| table.total(2.0 * std::f64::consts::PI * i as f64 / 3600.0))
+        .fold(0.0, f64::max);
+    crate::dynamics::check_sampling(&exp.pair, &exp.operating, &exp.simulation, mesh, kmax).map_err(
+        |e| match &e {
+            crate::dynamics::DynamicsError::Parameter { field, reason } => exp.error(
+                field,
+                format!("experiment `{}`: {reason}", exp.id),
+                Some(format!(
+                    "RK4 at the sample rate must resolve the stiffest healthy mesh; keep sample_rate_hz a whole multiple of the shaft frequency ({} Hz)",
+                    exp.operating.shaft_frequency
+                )),
+            ),
+            other => exp.error("simulation", format!("experiment `{}`: {other}", exp.id), None),
+        },
+    )
+}
