@@ -63,7 +63,7 @@ impl<'a> ItemCheck<'a> {
                     .filter(|(i, _)| i % 2 == 1)
                     .map(|(_, s)| s)
                     .collect();
-                if message.starts_with("unknown field") {
+                if message.starts_with("unknown field") && path.rsplit('.').next() != Some(given) {
                     at = if path.is_empty() {
                         given.to_string()
                     } else {
