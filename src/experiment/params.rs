@@ -1,10 +1,13 @@
 //! The parameter sections (`gear_pair`, `crack_path`, `operating`, `simulation`, `model`,
 //! `analysis`): field ranges and conversion to SI.
 
+use super::error::InputError;
+use super::locator::Locator;
 use super::raw::*;
-use super::read::Locator;
-use super::*;
-use crate::params::{CrackPathParams, GearParams, ModelOptions};
+use super::types::*;
+use crate::params::{
+    CrackPathParams, GearParams, ModelOptions, OperatingParams, PairParams, SimulationParams,
+};
 use crate::units;
 
 /// The parameter sections of a merged experiment, converted and checked (the pair's geometric validity is checked by `study::preflight`).

@@ -1,168 +1,13 @@
 //! Reading an experiment file: YAML parsing, merging over the base file, and locating errors
 //! (file:line:column of a field path).
 
-use super::locate::locate;
+use super::error::{InputError, InputProblem};
+use super::locator::{Locator, Source, suggestion};
 use super::raw::*;
-use super::*;
-use crate::units;
+use super::types::{Experiment, InputValue, Item, Parameters};
+use super::{params, sweeps};
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
-
-/// Where the text of a file and its name are, for locating fields.
-#[derive(Debug, Clone, PartialEq)]
-pub(super) struct Source {
-    pub(super) path: PathBuf,
-    pub(super) text: String,
-}
-
-/// The texts of an experiment file and of its base file, to turn a field path into a position.
-#[derive(Debug, Clone, PartialEq)]
-pub(super) struct Locator {
-    pub(super) exp: Source,
-    pub(super) base: Option<Source>,
-}
-
-impl Locator {
-    /// An error at `field`, located in the experiment if it sets the field, else in the base file.
-    pub(super) fn err(
-        &self,
-        field: &str,
-        message: impl Into<String>,
-        hint: Option<String>,
-    ) -> InputError {
-        let mut file = self.exp.path.clone();
-        let mut pos = locate(&self.exp.text, field);
-        if pos.is_none()
-            && let Some(base) = &self.base
-            && let Some(p) = locate(&base.text, field)
-        {
-            pos = Some(p);
-            file = base.path.clone();
-        }
-        if pos.is_none() {
-            // Point at the closest enclosing field that is present.
-            let mut parent = field.to_string();
-            while let Some(cut) = parent.rfind(['.', '[']) {
-                parent.truncate(cut);
-                if let Some(p) = locate(&self.exp.text, &parent) {
-                    pos = Some(p);
-                    break;
-                }
-            }
-        }
-        InputError::from(InputProblem {
-            file,
-            line: pos.map(|p| p.0),
-            column: pos.map(|p| p.1),
-            field: Some(field.to_string()),
-            message: message.into(),
-            hint,
-        })
-    }
-
-    pub(super) fn req<T>(&self, v: Option<T>, field: &str) -> Result<T, InputError> {
-        v.ok_or_else(|| {
-            self.err(
-                field,
-                "missing: set it in the experiment or in its base file",
-                Some(match &self.base {
-                    Some(b) => format!("the base file is {}", b.path.display()),
-                    None => "add `base: base/paper.yaml` to start from the paper's values".into(),
-                }),
-            )
-        })
-    }
-
-    /// A required number in [lo, hi] (open at lo when `lo_open`).
-    pub(super) fn num(
-        &self,
-        v: Option<f64>,
-        field: &str,
-        lo: f64,
-        hi: f64,
-        lo_open: bool,
-    ) -> Result<f64, InputError> {
-        let x = self.req(v, field)?;
-        self.check_num(x, field, lo, hi, lo_open)?;
-        Ok(x)
-    }
-
-    pub(super) fn check_num(
-        &self,
-        x: f64,
-        field: &str,
-        lo: f64,
-        hi: f64,
-        lo_open: bool,
-    ) -> Result<(), InputError> {
-        let ok = if lo_open { x > lo } else { x >= lo } && x <= hi && !x.is_nan();
-        if ok {
-            Ok(())
-        } else {
-            let range = format!("{}{lo}, {hi}]", if lo_open { "(" } else { "[" });
-            Err(self.err(
-                field,
-                format!("{x} is out of range"),
-                Some(format!("valid range: {range}")),
-            ))
-        }
-    }
-
-    /// A whole number in [lo, hi]; `note` adds context to the hint.
-    pub(super) fn check_int(
-        &self,
-        v: u32,
-        field: &str,
-        lo: u32,
-        hi: u32,
-        note: &str,
-    ) -> Result<(), InputError> {
-        if (lo..=hi).contains(&v) {
-            Ok(())
-        } else {
-            Err(self.err(
-                field,
-                format!("{v} is out of range"),
-                Some(format!("valid range: [{lo}, {hi}]{note}")),
-            ))
-        }
-    }
-
-    /// A frequency band in kHz, converted to Hz, below the Nyquist frequency.
-    pub(super) fn check_band(
-        &self,
-        band: [f64; 2],
-        field: &str,
-        nyquist_khz: f64,
-    ) -> Result<[f64; 2], InputError> {
-        if !(band[0] >= 0.0 && band[1] > band[0] && band[1] <= nyquist_khz) {
-            return Err(self.err(
-                field,
-                format!("[{}, {}] kHz is not a valid band", band[0], band[1]),
-                Some(format!(
-                    "give [low, high] with 0 ≤ low < high ≤ {nyquist_khz} kHz (the Nyquist frequency)"
-                )),
-            ));
-        }
-        Ok([units::khz(band[0]), units::khz(band[1])])
-    }
-
-    /// An id of letters, digits, '-' and '_'.
-    pub(super) fn check_id(&self, id: &str, field: &str) -> Result<(), InputError> {
-        if id.is_empty()
-            || !id
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
-        {
-            return Err(self.err(
-                field,
-                format!("`{id}` is not a valid id"),
-                Some("use letters, digits, '-' and '_' only".into()),
-            ));
-        }
-        Ok(())
-    }
-}
 
 /// Splits a serde_yaml error into (field path, message without the position).
 fn split_serde_message(e: &serde_yaml::Error) -> (Option<String>, String) {
@@ -181,16 +26,6 @@ fn split_serde_message(e: &serde_yaml::Error) -> (Option<String>, String) {
         }
     }
     (None, msg)
-}
-
-/// The closest name of `valid` to `given`, when reasonably close.
-pub(super) fn suggestion(given: &str, valid: &[&str]) -> Option<String> {
-    valid
-        .iter()
-        .map(|v| (strsim::levenshtein(given, v), *v))
-        .filter(|(d, v)| *d <= (v.len() / 3).max(2))
-        .min()
-        .map(|(_, v)| v.to_string())
 }
 
 pub(super) fn yaml_error(path: &Path, e: serde_yaml::Error) -> InputError {
@@ -247,15 +82,8 @@ fn read(path: &Path) -> Result<String, InputError> {
     })
 }
 
-/// "did you mean `x`? valid names: …" for a name not among `valid`.
-pub fn hint_names(given: &str, valid: &[&str]) -> String {
-    match suggestion(given, valid) {
-        Some(s) => format!("did you mean `{s}`? valid names: {}", valid.join(", ")),
-        None => format!("valid names: {}", valid.join(", ")),
-    }
-}
-
-pub(super) fn load(path: &Path) -> Result<Experiment, InputError> {
+/// Reads, merges, validates and converts one experiment file.
+pub fn load(path: &Path) -> Result<Experiment, InputError> {
     let text = read(path)?;
     let raw: RawExperiment = serde_yaml::from_str(&text).map_err(|e| yaml_error(path, e))?;
     let id = path
@@ -376,7 +204,7 @@ fn parameter_rows(own: &RawParams, merged: &RawParams, base: Option<&PathBuf>) -
 const PAPER_BASE: &str = include_str!("../../experiments/base/paper.yaml");
 
 /// The paper's parameters: `experiments/base/paper.yaml` (compiled in), converted to SI.
-pub(super) fn paper() -> Result<Parameters, InputError> {
+fn paper_checked() -> Result<Parameters, InputError> {
     let ctx = Locator {
         exp: Source {
             path: PathBuf::from("experiments/base/paper.yaml"),
@@ -474,4 +302,71 @@ fn items(
             Ok(Item { field, kind, body })
         })
         .collect()
+}
+
+/// The paper's parameters (Tables 1 and 4) and the default settings, exactly as
+/// `experiments/base/paper.yaml` defines them (the file is compiled in). Tests and benchmarks use
+/// this instead of restating the values.
+pub fn paper() -> Parameters {
+    paper_checked().expect("experiments/base/paper.yaml is a valid base file")
+}
+
+/// The experiment files of a directory (`*.yaml`, `*.yml`, not recursive), sorted by name.
+pub fn discover(dir: &Path) -> Result<Vec<PathBuf>, InputError> {
+    let entries = std::fs::read_dir(dir).map_err(|e| {
+        InputError::from(InputProblem {
+            file: dir.to_path_buf(),
+            line: None,
+            column: None,
+            field: None,
+            message: format!("cannot read the experiments directory: {e}"),
+            hint: Some("pass --experiments DIR with a directory of experiment files".into()),
+        })
+    })?;
+    let mut files: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.is_file()
+                && matches!(
+                    p.extension().and_then(|e| e.to_str()),
+                    Some("yaml") | Some("yml")
+                )
+        })
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        return Err(InputError::from(InputProblem {
+            file: dir.to_path_buf(),
+            line: None,
+            column: None,
+            field: None,
+            message: "no experiment files (*.yaml) in this directory".into(),
+            hint: Some("copy one of the repository's experiments/*.yaml here".into()),
+        }));
+    }
+    Ok(files)
+}
+
+/// Loads several experiment files; ids must be unique.
+pub fn load_all(paths: &[PathBuf]) -> Result<Vec<Experiment>, InputError> {
+    let mut out: Vec<Experiment> = Vec::with_capacity(paths.len());
+    for p in paths {
+        let e = load(p)?;
+        if let Some(prev) = out.iter().find(|x| x.id == e.id) {
+            return Err(InputError::from(InputProblem {
+                file: p.clone(),
+                line: None,
+                column: None,
+                field: None,
+                message: format!(
+                    "experiment id `{}` is also the id of {}",
+                    e.id,
+                    prev.source.display()
+                ),
+                hint: Some("rename one of the files: the id is the file name".into()),
+            }));
+        }
+        out.push(e);
+    }
+    Ok(out)
 }

@@ -1,8 +1,9 @@
 //! Checks for the fields of one output or claim item, used by the kinds in `study`: every error
 //! is located at `<item>.<field>` (e.g. `outputs[3].angle_steps`) in the experiment file.
 
-use super::read::suggestion;
-use super::{Experiment, InputError, Item};
+use super::error::InputError;
+use super::locator::suggestion;
+use super::types::{Experiment, Item};
 use crate::units;
 use serde::de::DeserializeOwned;
 

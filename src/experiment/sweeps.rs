@@ -1,9 +1,11 @@
 //! Sweeps: named series of crack cases, from a single growing crack, one of the paper's
 //! scenarios, or an explicit case list. Case 0 is always the healthy reference.
 
+use super::error::InputError;
+use super::locator::Locator;
 use super::raw::*;
-use super::read::Locator;
-use super::*;
+use super::types::*;
+use crate::params::{CrackPathParams, CrackState, PairParams};
 use crate::units;
 use std::collections::HashSet;
 

@@ -2,9 +2,9 @@
 //! noise, residuals, indicators and spectra, and the contact analyses. Outputs and claims only
 //! read from here.
 
-use super::StudyError;
+use super::error::StudyError;
 use super::metric::{Metric, MetricSource, ScalarMetric, SignalKind};
-use super::plan::Needs;
+use super::needs::Needs;
 use crate::contact::{self, ContactAnalysis, Fig5Cases, Fig5Study};
 use crate::dynamics::{self, Response};
 use crate::experiment::Experiment;

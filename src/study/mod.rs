@@ -5,10 +5,14 @@
 
 mod claims;
 mod data;
+mod error;
 mod metric;
+mod needs;
 mod outputs;
 mod plan;
 mod preflight;
+
+pub use error::StudyError;
 
 use crate::experiment::{self, Experiment, InputError};
 use crate::format;
@@ -22,26 +26,6 @@ use data::StudyData;
 use plan::Plan;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
-
-/// Why an experiment could not be computed.
-#[derive(Debug, thiserror::Error)]
-pub enum StudyError {
-    #[error("{0}")]
-    Input(#[from] InputError),
-    #[error("stiffness: {0}")]
-    Stiffness(#[from] crate::stiffness::StiffnessError),
-    #[error("dynamics of case `{case}`: {source}")]
-    Dynamics {
-        case: String,
-        source: crate::dynamics::DynamicsError,
-    },
-    #[error("contact analysis: {0}")]
-    Contact(String),
-    #[error("signal analysis: {0}")]
-    Signal(String),
-    #[error("internal error: {0}")]
-    Internal(String),
-}
 
 /// Wall time of each stage of a run.
 #[derive(Debug, Clone, Copy, Default)]

@@ -2,7 +2,7 @@
 //! step count, crack model, sampling), run after loading and before any computation, so that
 //! `check` catches them. Every error is located at the field that asks for the invalid case.
 
-use super::plan::Needs;
+use super::needs::Needs;
 use crate::experiment::{Experiment, InputError};
 use crate::format;
 use crate::geometry::MeshGeometry;

@@ -1,10 +1,10 @@
 //! `compare`: a metric of one sweep compared with another sweep, case by case.
 
-use super::{ClaimKind, Head, Parsed, Relation, need_metrics, signal};
+use super::kind::{ClaimKind, Head, Parsed, Relation, need_metrics, signal};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::study::metric::{self, Metric, MetricSource, SignalKind};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 
 #[derive(Deserialize)]

@@ -1,10 +1,10 @@
 //! `constant`: a metric stays constant within a tolerance over a range of cases.
 
-use super::{ClaimKind, Head, Parsed, list, need_metrics, series, signal};
+use super::kind::{ClaimKind, Head, Parsed, list, need_metrics, series, signal};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 
 #[derive(Deserialize)]

@@ -1,11 +1,11 @@
 //! `fit`: a polynomial of the given degree fits the metric against the case x with R² ≥ min_r2.
 
-use super::{ClaimKind, Head, Parsed, list, need_metrics, series, signal};
+use super::kind::{ClaimKind, Head, Parsed, list, need_metrics, series, signal};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::numerics::{polyfit, polyval, r_squared};
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 
 #[derive(Deserialize)]

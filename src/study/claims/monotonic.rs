@@ -1,9 +1,9 @@
 //! `monotonic`: the metrics rise (or fall) monotonically over a range of cases.
 
-use super::{ClaimKind, Head, Parsed, list, need_metrics, series, signal};
+use super::kind::{ClaimKind, Head, Parsed, list, need_metrics, series, signal};
 use crate::experiment::{InputError, ItemCheck};
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 
 /// Direction of a monotonic trend.

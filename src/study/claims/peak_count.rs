@@ -1,11 +1,11 @@
 //! `peak_count`: the number of spectral peaks in a band equals the number of cracked teeth
 //! (paper Figs. 35–38).
 
-use super::{ClaimKind, Head, Parsed, signal};
+use super::kind::{ClaimKind, Head, Parsed, signal};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::study::metric::{MetricSource, SignalKind};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 

@@ -1,10 +1,10 @@
 //! `ranking`: one metric ranks first (largest or smallest) among candidates.
 
-use super::{ClaimKind, Head, Parsed, need_metrics, signal};
+use super::kind::{ClaimKind, Head, Parsed, need_metrics, signal};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 
 /// Which end of a ranking.

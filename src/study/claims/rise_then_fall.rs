@@ -1,11 +1,11 @@
 //! `rise_then_fall`: the metrics first rise and then fall: the maximum lies strictly inside the
 //! case range.
 
-use super::{ClaimKind, Head, Parsed, need_metrics, series, signal};
+use super::kind::{ClaimKind, Head, Parsed, need_metrics, series, signal};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 
 #[derive(Deserialize)]

@@ -1,11 +1,11 @@
 //! `scalar`: an experiment-level number (contact ratio …) within a tolerance or below a bound.
 //! The number is computed whether or not a figure of it is asked for.
 
-use super::{ClaimKind, Head, Parsed};
+use super::kind::{ClaimKind, Head, Parsed};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::study::metric::{MetricSource, ScalarMetric};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 
 #[derive(Deserialize)]

@@ -1,11 +1,11 @@
 //! `slope`: the least-squares slope of a metric is larger in one sweep than in another.
 
-use super::{ClaimKind, Head, Parsed, list, need_metrics, series, signal};
+use super::kind::{ClaimKind, Head, Parsed, list, need_metrics, series, signal};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::numerics::polyfit;
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 
 #[derive(Deserialize)]

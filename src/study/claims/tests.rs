@@ -10,7 +10,7 @@ use super::scalar::{Bound, Scalar};
 use super::values::Values;
 use super::*;
 use crate::signal::indicators::Indicator;
-use crate::study::metric::ScalarMetric;
+use crate::study::metric::{Metric, Quantity, ScalarMetric, SignalKind};
 
 /// One sweep; KU rises, SF falls, RMS is constant after case 2.
 struct Fake;

@@ -2,12 +2,12 @@
 //! carry their unit in the name when `quantity` is `value` (`peak_m`, `rms_m`,
 //! `spectral_peak_m`, `min_mesh_force_n`). One claim per expected value.
 
-use super::{ClaimKind, Head, Parsed, need_metrics, signal};
+use super::kind::{ClaimKind, Head, Parsed, need_metrics, signal};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::signal::indicators::Indicator;
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 

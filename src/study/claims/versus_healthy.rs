@@ -1,10 +1,10 @@
 //! `versus_healthy`: metrics at some cases relative to the healthy case 0.
 
-use super::{ClaimKind, Head, Parsed, Relation, list, need_metrics, signal};
+use super::kind::{ClaimKind, Head, Parsed, Relation, list, need_metrics, signal};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::study::metric::{self, Metric, MetricSource, SignalKind};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 
 #[derive(Deserialize)]

@@ -1,14 +1,14 @@
 //! `condition_trend`: standard gear condition indicators (FM0, FM4, NA4, …) of the original
 //! signal over some sweeps (beyond the paper; docs/model.md §5.3).
 
-use super::{Built, Kind, Labels, Meta, figure, series, table};
+use super::kind::{Built, Kind, Labels, Meta, figure, series, table};
 use crate::experiment::{InputError, ItemCheck};
 use crate::results::{Cell, FigureKind, SeriesStyle};
 use crate::signal::condition::{ConditionConfig, ConditionIndicators, condition_indicators_series};
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
 use crate::study::metric::Quantity;
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 
 /// A standard condition indicator, by YAML name.

@@ -1,13 +1,13 @@
 //! `contact_points`: number of contact points over one pinion revolution and the contact ratio
 //! (paper Fig. 4, Table 1).
 
-use super::{Built, Kind, Labels, Meta, figure, series, table};
+use super::kind::{Built, Kind, Labels, Meta, figure, series, table};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::results::{Cell, FigureKind, SeriesStyle};
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
-use crate::study::plan::{DEFAULT_CONTACT_STEPS, Needs};
+use crate::study::needs::{DEFAULT_CONTACT_STEPS, Needs};
 use crate::units;
 use serde::Deserialize;
 

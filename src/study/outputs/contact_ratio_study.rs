@@ -1,14 +1,14 @@
 //! `contact_ratio_study`: contact ratio from the contact analysis and from the formula for
 //! every pair of the study (paper Fig. 5).
 
-use super::{Built, Kind, Labels, Meta, figure, series, table};
+use super::kind::{Built, Kind, Labels, Meta, figure, series, table};
 use crate::contact::Fig5Cases;
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::results::{Cell, FigureKind, SeriesStyle};
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 

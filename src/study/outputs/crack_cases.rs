@@ -1,11 +1,11 @@
 //! `crack_cases`: the crack cases of a sweep (paper Tables 2, 3, 6, 7).
 
-use super::{Built, Kind, Labels, Meta, table};
+use super::kind::{Built, Kind, Labels, Meta, table};
 use crate::experiment::{InputError, ItemCheck};
 use crate::results::Cell;
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 

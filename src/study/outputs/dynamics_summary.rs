@@ -1,10 +1,10 @@
 //! `dynamics_summary`: mesh force and response level of every simulated case.
 
-use super::{Built, Kind, Labels, Meta, table};
+use super::kind::{Built, Kind, Labels, Meta, table};
 use crate::experiment::{InputError, ItemCheck};
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 

@@ -1,14 +1,14 @@
 //! `indicator_trend`: the Table 5 indicators of a sweep, as values or relative to the healthy
 //! case (paper Figs. 23–28, 31, 32).
 
-use super::{Built, Kind, Labels, Meta, figure, series, table};
+use super::kind::{Built, Kind, Labels, Meta, figure, series, table};
 use crate::experiment::{InputError, ItemCheck};
 use crate::results::{Cell, FigureKind, SeriesStyle};
 use crate::signal::indicators::Indicator;
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 
 #[derive(Deserialize)]

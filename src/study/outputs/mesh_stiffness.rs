@@ -1,13 +1,13 @@
 //! `mesh_stiffness`: the mesh stiffness K_T of chosen cases over angle or time (paper Figs. 12,
 //! 16, 17).
 
-use super::{Built, Kind, Labels, Meta, figure, series};
+use super::kind::{Built, Kind, Labels, Meta, figure, series};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::results::{FigureKind, SeriesStyle};
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::{KT_SAMPLES, StudyData};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 use std::f64::consts::PI;

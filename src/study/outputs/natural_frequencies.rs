@@ -1,12 +1,12 @@
 //! `natural_frequencies`: natural frequencies of the linearised model of the healthy pair.
 
-use super::{Built, Kind, Labels, Meta, table};
+use super::kind::{Built, Kind, Labels, Meta, table};
 use crate::dynamics::Mode;
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 
 #[derive(Deserialize)]

@@ -1,16 +1,16 @@
 //! `noise_sensitivity`: the indicators of a sweep over several noise seeds, and the first case
 //! that stands out of the noise (beyond the paper; docs/model.md P18).
 
-use super::{Built, Kind, Labels, Meta, figure, series, table};
+use super::kind::{Built, Kind, Labels, Meta, figure, series, table};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::results::{Cell, FigureKind, SeriesStyle};
 use crate::signal::indicators::Indicator;
 use crate::signal::noise::{self, NoisyCase};
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::{StudyData, case_indicators, noise_case_key};
 use crate::study::metric::{self, Quantity, SignalKind};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use rayon::prelude::*;
 use serde::Deserialize;
 

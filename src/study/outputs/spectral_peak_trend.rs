@@ -1,15 +1,15 @@
 //! `spectral_peak_trend`: the peak of the spectrum over the cases of some sweeps, with an
 //! optional polynomial fit (paper Figs. 41, 42).
 
-use super::{Built, Kind, Labels, Meta, figure, series, table};
+use super::kind::{Built, Kind, Labels, Meta, figure, series, table};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::numerics::{polyfit, polyval, r_squared};
 use crate::results::{Cell, FigureKind, SeriesStyle};
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
 use crate::study::metric::{Metric, MetricSource, Quantity, SignalKind};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 

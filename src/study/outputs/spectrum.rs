@@ -1,15 +1,15 @@
 //! `spectrum`: the amplitude spectrum of one case, with its largest peaks labelled and the
 //! peaks of a band counted (paper Figs. 33–40).
 
-use super::{Built, Kind, Labels, Meta, capitalise, figure, series};
+use super::kind::{Built, Kind, Labels, Meta, capitalise, figure, series};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::results::{Annotation, FigureKind, SeriesStyle};
 use crate::signal::spectrum::{BandPeak, MinProminence, SpectralPeak};
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
 use crate::study::metric::SignalKind;
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 

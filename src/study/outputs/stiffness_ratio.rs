@@ -1,16 +1,16 @@
 //! `stiffness_ratio`: single-tooth stiffness ratio against angle ratio, with polynomial fits
 //! (paper Fig. 11, docs/model.md §2.8).
 
-use super::{Built, Kind, Labels, Meta, figure, series, table};
+use super::kind::{Built, Kind, Labels, Meta, figure, series, table};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::numerics::{polyfit, polyval, r_squared};
 use crate::params::AngleRatio;
 use crate::results::{Cell, FigureKind, SeriesStyle};
 use crate::stiffness::StiffnessRatioCurve;
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 

@@ -1,11 +1,11 @@
 //! `stiffness_summary`: K_T statistics of every case of some sweeps.
 
-use super::{Built, Kind, Labels, Meta, table};
+use super::kind::{Built, Kind, Labels, Meta, table};
 use crate::experiment::{InputError, ItemCheck};
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::{KT_SAMPLES, StudyData, largest_drop};
 use crate::study::metric::Quantity;
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use serde::Deserialize;
 
 #[derive(Deserialize)]

@@ -1,15 +1,15 @@
 //! `time_signal`: the original or residual signal of one case, with its indicators (paper
 //! Figs. 22, 29, 30).
 
-use super::{Built, Kind, Labels, Meta, capitalise, figure, series};
+use super::kind::{Built, Kind, Labels, Meta, capitalise, figure, series};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format::{fixed, paper_sci};
 use crate::results::{FigureKind, SeriesStyle};
 use crate::signal::indicators::{Indicator, Indicators};
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
 use crate::study::metric::SignalKind;
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 

@@ -1,14 +1,14 @@
 //! `tooth_drawing`: the pinion tooth with its circles and the crack path for several CLP
 //! (paper Fig. 7).
 
-use super::{Built, Kind, Labels, Meta, figure, series};
+use super::kind::{Built, Kind, Labels, Meta, figure, series};
 use crate::crack::CrackPath;
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::results::{FigureKind, SeriesStyle};
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 use std::f64::consts::PI;

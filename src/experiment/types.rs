@@ -1,0 +1,106 @@
+//! The typed experiment: parameter sections in SI, sweeps of crack cases, and the outputs and
+//! claims as located YAML items.
+
+use super::error::InputError;
+use super::locator::Locator;
+use crate::params::{
+    CrackPathParams, CrackState, ModelOptions, OperatingParams, PairParams, SimulationParams,
+};
+use std::path::PathBuf;
+
+/// Signal-analysis settings of an experiment (SI).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalysisParams {
+    /// Band (Hz) over which "the peak of the spectrum" is taken (docs/model.md §5.2).
+    pub spectrum_band: [f64; 2],
+    /// A spectral peak counts when its prominence is at least this fraction of the band maximum.
+    pub peak_prominence_ratio: f64,
+    /// Highest mesh harmonic frequency (Hz) kept in the regular signal (docs/model.md §5.3).
+    pub condition_max_frequency: f64,
+}
+
+/// One crack configuration of the pinion.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    pub label: String,
+    /// Abscissa of the case in trend plots (CLP in %, number of cracked teeth, case number…).
+    pub x: f64,
+    pub cracks: CrackState,
+}
+
+/// A named series of cases; case 0 is always the healthy reference.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sweep {
+    pub id: String,
+    pub label: String,
+    pub x_label: String,
+    pub cases: Vec<Case>,
+}
+
+/// A validated experiment, in SI units.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Experiment {
+    /// From the file name; used in output paths.
+    pub id: String,
+    pub title: String,
+    pub description: String,
+    pub source: PathBuf,
+    pub pair: PairParams,
+    pub crack_path: CrackPathParams,
+    pub operating: OperatingParams,
+    pub simulation: SimulationParams,
+    pub model: ModelOptions,
+    pub analysis: AnalysisParams,
+    pub sweeps: Vec<Sweep>,
+    /// The requested figures and tables, as located YAML (validated by `study`).
+    pub outputs: Vec<Item>,
+    /// The paper's claims to check, as located YAML (validated by `study`).
+    pub claims: Vec<Item>,
+    /// Every input value as written, with its origin (for the report's parameter table).
+    pub parameters: Vec<InputValue>,
+    /// The texts of the experiment and its base file, to locate errors found after loading.
+    pub(super) locator: Locator,
+}
+
+impl Experiment {
+    /// An error at `field` (a path such as `outputs[2].angle_steps`), located in the experiment
+    /// if it sets the field, else in its base file, else at the closest enclosing field.
+    pub fn error(
+        &self,
+        field: &str,
+        message: impl Into<String>,
+        hint: Option<String>,
+    ) -> InputError {
+        self.locator.err(field, message, hint)
+    }
+}
+
+/// One input value as written, with its origin (`experiment` or the base file's name).
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputValue {
+    pub field: String,
+    pub value: String,
+    pub origin: String,
+}
+
+/// One output or claim of an experiment file: its `kind`, its field path (`outputs[3]`) and its
+/// other fields, not yet interpreted.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Item {
+    /// `outputs[i]` or `claims[i]`.
+    pub field: String,
+    pub kind: String,
+    /// Every field of the item except `kind`.
+    pub body: serde_yaml::Mapping,
+}
+
+/// The typed parameter sections of an experiment (SI).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameters {
+    pub pair: PairParams,
+    pub crack_path: CrackPathParams,
+    pub operating: OperatingParams,
+    pub simulation: SimulationParams,
+    pub model: ModelOptions,
+    pub analysis: AnalysisParams,
+}
