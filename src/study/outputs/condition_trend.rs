@@ -221,9 +221,15 @@ impl Kind for ConditionTrend {
 /// Every definition and choice of this module in one line, with its source, filled with the
 /// configuration's values: (name, statement) pairs for the report.
 fn definition_lines(cfg: &ConditionConfig) -> Vec<(&'static str, String)> {
+    let mut lines = signal_lines(cfg);
+    lines.extend(indicator_lines(cfg));
+    lines
+}
+
+/// The definitions of the signals the indicators are computed from (TSA … difference).
+fn signal_lines(cfg: &ConditionConfig) -> Vec<(&'static str, String)> {
     let z = cfg.teeth;
     let h = cfg.mesh_harmonics;
-    let b = cfg.nb4_half_band;
     vec![
         (
             "TSA",
@@ -263,6 +269,15 @@ fn definition_lines(cfg: &ConditionConfig) -> Vec<(&'static str, String)> {
                 cfg.sidebands, cfg.sidebands
             ),
         ),
+    ]
+}
+
+/// The definitions of the indicators themselves (FM0 … SI).
+fn indicator_lines(cfg: &ConditionConfig) -> Vec<(&'static str, String)> {
+    let z = cfg.teeth;
+    let h = cfg.mesh_harmonics;
+    let b = cfg.nb4_half_band;
+    vec![
         (
             "FM0",
             format!("(max TSA − min TSA) / Σ_{{h=1}}^{{{h}}} A({z}·h) (spec §5.3; Stewart 1977)"),
