@@ -126,6 +126,9 @@ fn rejected(body: &str, field: &str, line: usize) -> String {
     stderr(&bin().arg("check").arg(&f).output().unwrap())
 }
 
+/// Every rejection site is covered in process by tests/rejections.rs; here a few, end to end,
+/// for the exit code, the single message and nothing written: a YAML error, a range error, an
+/// output reference and a preflight check of the physical models.
 #[test]
 fn bad_input_gives_one_located_message_with_a_hint() {
     let e = rejected(
@@ -135,95 +138,20 @@ fn bad_input_gives_one_located_message_with_a_hint() {
     );
     assert!(e.contains("did you mean `module_mm`"), "{e}");
     let e = rejected(
-        &GOOD.replace("title: t", "title: t\nsimulation:\n  revolutions: three"),
-        "simulation.revolutions",
-        3,
-    );
-    assert!(e.contains("invalid type"), "{e}");
-    let e = rejected(
-        &GOOD.replace("title: t", "title: t\ngear_pair:\n  module_mm: -2"),
-        "gear_pair.module_mm",
-        3,
-    );
-    assert!(e.contains("valid range"), "{e}");
-    let e = rejected(
         &GOOD.replace("[0, 45]", "[0, 145]"),
         "sweeps[0].single_crack.clp_percent[1]",
         5,
     );
     assert!(e.contains("[0, 100]"), "{e}");
-    let e = rejected(
-        &GOOD.replace("title: t", "title: t\nsimulation:\n  kept_revolutions: 3"),
-        "simulation.kept_revolutions",
-        3,
-    );
-    assert!(e.contains("fewer than the 3 simulated"), "{e}");
     let e = rejected(&GOOD.replace("case: 1", "case: 7"), "outputs[0].case", 7);
     assert!(e.contains("cases are numbered 0…1"), "{e}");
-    let e = rejected(
-        &GOOD.replace("sweep: clp", "sweep: cpl"),
-        "outputs[0].sweep",
-        7,
-    );
-    assert!(e.contains("defined sweeps: clp"), "{e}");
-    let e = rejected(
-        &GOOD.replace("kind: time_signal", "kind: time_signl"),
-        "outputs[0].kind",
-        7,
-    );
-    assert!(e.contains("did you mean `time_signal`"), "{e}");
-    let e = rejected(
-        &GOOD.replace("title: t", "title: t\nmodel:\n  crack_model: diagonal"),
-        "model.crack_model",
-        3,
-    );
-    assert!(e.contains("parallel, oblique"), "{e}");
-    // a crack the parallel model cannot represent, beyond CLP ≈ 70 %
-    let e = rejected(&GOOD.replace("[0, 45]", "[0, 80]"), "sweeps[0]", 4);
-    assert!(e.contains("CLP 80"), "{e}");
-    // the sampling must resolve the highest natural frequency
+    // the sampling must resolve the highest natural frequency (study preflight)
     let e = rejected(
         &GOOD.replace("title: t", "title: t\nsimulation:\n  sample_rate_hz: 40000"),
         "simulation.sample_rate_hz",
         3,
     );
     assert!(e.contains("Hz"), "{e}");
-    // too few teeth, and a contact ratio of 2 or more
-    let e = rejected(
-        &GOOD.replace("title: t", "title: t\ngear_pair:\n  pinion:\n    teeth: 12"),
-        "gear_pair.pinion",
-        4,
-    );
-    assert!(e.contains("too few"), "{e}");
-    let e = rejected(
-        &GOOD.replace("title: t", "title: t\ngear_pair:\n  addendum_coefficient: 1.25\n  pinion: {teeth: 40}\n  gear: {teeth: 80}"),
-        "gear_pair",
-        3,
-    );
-    assert!(e.contains("contact ratio") && e.contains("≥ 2"), "{e}");
-}
-
-#[test]
-fn custom_cases_are_checked() {
-    let body = |cracks: &str| {
-        format!(
-            "title: t\nbase: base/paper.yaml\nsweeps:\n  - id: c\n    cases:\n      - {{label: healthy}}\n      - {{label: x, cracks: {cracks}}}\noutputs:\n  - {{kind: crack_cases, id: t, sweep: c}}\n"
-        )
-    };
-    let e = rejected(
-        &body("[{tooth: 26, clp_percent: 10}]"),
-        "sweeps[0].cases[1].cracks[0].tooth",
-        7,
-    );
-    assert!(e.contains("1…25"), "{e}");
-    let e = rejected(
-        &body("[{tooth: 2, clp_percent: 10}, {tooth: 2, clp_percent: 5}]"),
-        "sweeps[0].cases[1].cracks[1].tooth",
-        7,
-    );
-    assert!(e.contains("twice"), "{e}");
-    let e = rejected(&body("[{tooth: 2}]"), "sweeps[0].cases[1].cracks[0]", 7);
-    assert!(e.contains("clp_percent"), "{e}");
 }
 
 #[test]
