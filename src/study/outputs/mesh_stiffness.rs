@@ -74,7 +74,11 @@ impl Kind for MeshStiffness {
         n.stiffness = true;
     }
 
-    fn analyse(&self, _d: &StudyData) -> Result<(), StudyError> {
+    /// Samples K_T over a revolution for the shown cases (memoised in the analysed data).
+    fn analyse(&self, d: &StudyData) -> Result<(), StudyError> {
+        for &c in &self.cases {
+            d.stiffness[self.sweep][c].curve();
+        }
         Ok(())
     }
 

@@ -48,8 +48,13 @@ pub struct Curve {
     fraction: f64,
     curve: StiffnessRatioCurve,
     sr: Vec<f64>,
-    /// Coefficients (highest power first) and R².
-    fit: Option<(Vec<f64>, f64)>,
+    /// Coefficients (highest power first), R², and the fitted SR at AR = 0, 0.01, …, 1.
+    fit: Option<(Vec<f64>, f64, Vec<f64>)>,
+}
+
+/// The angle ratios at which a fit is drawn.
+fn fit_ar() -> Vec<f64> {
+    (0..=100).map(|i| i as f64 / 100.0).collect()
 }
 
 impl Kind for StiffnessRatio {
@@ -102,7 +107,8 @@ impl Kind for StiffnessRatio {
                 };
                 let fit = polyfit(&curve.ar, &sr, self.fit_degree as usize).map(|c| {
                     let r2 = r_squared(&curve.ar, &sr, |x| polyval(&c, x));
-                    (c, r2)
+                    let fy = fit_ar().iter().map(|&x| polyval(&c, x)).collect();
+                    (c, r2, fy)
                 });
                 Ok(Curve {
                     fraction,
@@ -156,14 +162,12 @@ impl Kind for StiffnessRatio {
                 c.sr.clone(),
             ));
             let mut row: Vec<Cell> = vec![clp.into()];
-            if let Some((coef, r2)) = &c.fit {
-                let fx: Vec<f64> = (0..=100).map(|i| i as f64 / 100.0).collect();
-                let fy: Vec<f64> = fx.iter().map(|&x| polyval(coef, x)).collect();
+            if let Some((coef, r2, fy)) = &c.fit {
                 f.series.push(series(
                     format!("{label} fit"),
                     SeriesStyle::Companion,
-                    fx,
-                    fy,
+                    fit_ar(),
+                    fy.clone(),
                 ));
                 row.extend(coef.iter().map(|v| Cell::Number(*v)));
                 row.push(Cell::Text(format::sig(*r2, 6)));

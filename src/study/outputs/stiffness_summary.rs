@@ -23,7 +23,8 @@ impl Kind for StiffnessSummary {
     const NAME: &'static str = "stiffness_summary";
     const LABELS: Labels = Labels::Table;
     type Raw = Raw;
-    type Data = ();
+    /// The largest drop below healthy (%), `[sweep][case]`.
+    type Data = Vec<Vec<f64>>;
 
     fn validate(raw: Raw, cx: &ItemCheck) -> Result<Self, InputError> {
         Ok(Self {
@@ -35,11 +36,18 @@ impl Kind for StiffnessSummary {
         n.stiffness = true;
     }
 
-    fn analyse(&self, _d: &StudyData) -> Result<(), StudyError> {
-        Ok(())
+    fn analyse(&self, d: &StudyData) -> Result<Vec<Vec<f64>>, StudyError> {
+        Ok(self
+            .sweeps
+            .iter()
+            .map(|&s| {
+                let row = &d.stiffness[s];
+                row.iter().map(|st| largest_drop(&row[0], st)).collect()
+            })
+            .collect())
     }
 
-    fn build(&self, m: &Meta, d: &StudyData, _: ()) -> Result<Built, StudyError> {
+    fn build(&self, m: &Meta, d: &StudyData, drops: Vec<Vec<f64>>) -> Result<Built, StudyError> {
         let exp = d.exp;
         let mut t = table(
             m,
@@ -56,11 +64,11 @@ impl Kind for StiffnessSummary {
                 "Largest drop vs healthy (%)".into(),
             ],
         );
-        for &s in &self.sweeps {
+        for (&s, drops) in self.sweeps.iter().zip(&drops) {
             let healthy = &d.stiffness[s][0];
             for (c, case) in exp.sweeps[s].cases.iter().enumerate() {
                 let st = &d.stiffness[s][c];
-                let drop = largest_drop(healthy, st);
+                let drop = drops[c];
                 t.rows.push(vec![
                     exp.sweeps[s].id.clone().into(),
                     case.label.clone().into(),
