@@ -9,14 +9,13 @@ mod error;
 mod locate;
 mod locator;
 mod params;
-pub mod raw;
+mod raw;
 mod read;
 mod refs;
 mod sweeps;
 mod types;
 
 pub use error::{InputError, InputProblem};
-pub use locate::locate;
 pub use locator::hint_names;
 pub use read::{discover, load, load_all, paper};
 pub use refs::ItemCheck;

@@ -11,6 +11,11 @@ use crate::scenarios::{self, ScenarioCase, short_num};
 use crate::units;
 use std::collections::HashSet;
 
+/// Most sweeps of an experiment and cases of a sweep: the noise streams are keyed by
+/// sweep·2¹⁶ + case (docs/model.md §4.8), so both must stay below 2¹⁶.
+const MAX_SWEEPS: usize = 1000;
+const MAX_CASES: usize = 10_000;
+
 /// What a sweep's generator produced: default label, default x label, cases.
 type Generated = (String, String, Vec<Case>);
 
@@ -62,6 +67,13 @@ pub(super) fn convert_sweeps(
         teeth: pair.pinion.teeth,
         path_length: crack.path_length,
     };
+    if raw.len() > MAX_SWEEPS {
+        return Err(ctx.err(
+            &format!("sweeps[{MAX_SWEEPS}]"),
+            format!("{} sweeps are too many", raw.len()),
+            Some(format!("an experiment has at most {MAX_SWEEPS} sweeps")),
+        ));
+    }
     let mut out: Vec<Sweep> = Vec::new();
     for (i, s) in raw.iter().enumerate() {
         let base = format!("sweeps[{i}]");
@@ -91,6 +103,13 @@ pub(super) fn convert_sweeps(
                 ));
             }
         };
+        if cases.len() > MAX_CASES {
+            return Err(ctx.err(
+                &base,
+                format!("{} cases are too many", cases.len()),
+                Some(format!("a sweep has at most {MAX_CASES} cases")),
+            ));
+        }
         out.push(Sweep {
             id: s.id.clone(),
             label: s.label.clone().unwrap_or(label),
