@@ -85,7 +85,7 @@ fn main() -> ExitCode {
                     e.title,
                     e.sweeps.len(),
                     e.outputs.len(),
-                    e.claims.len()
+                    gearcrack::study::claim_count(&e)
                 );
             }
         }),

@@ -58,6 +58,11 @@ pub fn load_all(paths: &[PathBuf]) -> Result<Vec<Experiment>, InputError> {
     Ok(exps)
 }
 
+/// Number of claims of the experiment's scorecard (a `values` item gives one per value).
+pub fn claim_count(exp: &Experiment) -> usize {
+    claims::parse_all(exp).map(|c| c.len()).unwrap_or(0)
+}
+
 /// Number of simulations an experiment runs (one per distinct crack state), for progress bars.
 pub fn simulation_count(exp: &Experiment) -> usize {
     match Plan::new(exp) {
@@ -135,7 +140,8 @@ pub fn run(
     Ok((result, t))
 }
 
-/// The [U] choices of the spec, as stated in every experiment's report section.
+/// The modelling choices the paper leaves open (docs/model.md, marked [U]), as stated in every
+/// experiment's report section.
 fn assumptions(exp: &Experiment) -> Vec<Assumption> {
     let m = &exp.model;
     let a = |field: &str, value: &str, meaning: &str| Assumption {
@@ -246,7 +252,8 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
     ]
 }
 
-/// Validity remarks: beam-model limits of crack states (spec P12), contact loss (P13), noise.
+/// Validity remarks: beam-model limits of crack states (docs/model.md P12), contact loss (P13),
+/// noise.
 fn flags(d: &StudyData) -> Vec<Flag> {
     let exp = d.exp;
     let mut out = Vec::new();
