@@ -2,7 +2,7 @@
 //! enums with their YAML names, so that a missing arm is a compile error.
 
 use crate::experiment::{InputError, ItemCheck, hint_names};
-use crate::signal::indicators::{self, Indicator};
+use crate::signal::indicators::Indicator;
 use serde::Deserialize;
 
 /// Which signal an output or claim uses.
@@ -37,13 +37,22 @@ pub enum Quantity {
 impl Quantity {
     /// The one transform figures, tables and claims use: `value` as is; the percentage change
     /// 100 (v − h)/h or the ratio v/h against the healthy value `h` (paper Figs. 23–28). The
-    /// relative quantities are undefined (None) when the healthy value is missing, zero or not
-    /// finite, or the result is not finite.
+    /// relative quantities are undefined (None) when the value or the healthy value is missing or
+    /// not finite, the healthy value is zero, or the result is not finite.
     pub fn apply(self, value: f64, healthy: Option<f64>) -> Option<f64> {
+        let defined = |r: f64, h: f64| {
+            (value.is_finite() && h.is_finite() && h != 0.0 && r.is_finite()).then_some(r)
+        };
         match self {
             Quantity::Value => Some(value),
-            Quantity::PercentChange => indicators::percent_change(value, healthy?),
-            Quantity::Normalised => indicators::normalised(value, healthy?),
+            Quantity::PercentChange => {
+                let h = healthy?;
+                defined(100.0 * (value - h) / h, h)
+            }
+            Quantity::Normalised => {
+                let h = healthy?;
+                defined(value / h, h)
+            }
         }
     }
 
@@ -248,5 +257,23 @@ pub trait MetricSource {
             _ => self.value(sweep, 0, signal, metric),
         };
         q.apply(v, healthy)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_rule_for_a_zero_or_missing_healthy_value() {
+        assert_eq!(Quantity::PercentChange.apply(3.0, Some(2.0)), Some(50.0));
+        assert_eq!(Quantity::Normalised.apply(3.0, Some(2.0)), Some(1.5));
+        for q in [Quantity::PercentChange, Quantity::Normalised] {
+            assert_eq!(q.apply(3.0, Some(0.0)), None);
+            assert_eq!(q.apply(3.0, None), None);
+            assert_eq!(q.apply(f64::NAN, Some(1.0)), None);
+            assert!(q.apply_or_nan(3.0, Some(0.0)).is_nan());
+        }
+        assert_eq!(Quantity::Value.apply(3.0, None), Some(3.0));
     }
 }
