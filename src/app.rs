@@ -1,6 +1,7 @@
 //! The commands behind the CLI: load and validate experiments, compute them, write the report.
 
 use crate::experiment::{self, Experiment, InputError};
+use crate::paths::{self, OutputError};
 use crate::report::{self, RunMeta};
 use crate::results::{StudyResults, Verdict};
 use crate::study::{self, Timings};
@@ -9,10 +10,13 @@ use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-/// A failed command: bad input (exit code 2) or anything else (exit code 1).
+/// A failed command: bad input or a refused option (exit code 2), or anything else (exit code 1).
 #[derive(Debug)]
 pub enum AppError {
     Input(InputError),
+    /// A command-line option refused before any work, e.g. an output directory that holds other
+    /// files or too many worker threads; the message names the option.
+    Usage(String),
     Failure(String),
 }
 
@@ -20,8 +24,19 @@ impl AppError {
     /// The process exit code.
     pub fn exit_code(&self) -> i32 {
         match self {
-            AppError::Input(_) => 2,
+            AppError::Input(_) | AppError::Usage(_) => 2,
             AppError::Failure(_) => 1,
+        }
+    }
+}
+
+impl From<OutputError> for AppError {
+    fn from(e: OutputError) -> Self {
+        match e {
+            OutputError::Refused { .. } | OutputError::Busy { .. } => {
+                AppError::Usage(e.to_string())
+            }
+            OutputError::Io { .. } => AppError::Failure(e.to_string()),
         }
     }
 }
@@ -30,7 +45,7 @@ impl std::fmt::Display for AppError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             AppError::Input(e) => write!(f, "{e}"),
-            AppError::Failure(m) => write!(f, "{m}"),
+            AppError::Usage(m) | AppError::Failure(m) => write!(f, "{m}"),
         }
     }
 }
@@ -45,8 +60,36 @@ impl From<InputError> for AppError {
 #[derive(Debug, Clone)]
 pub struct RunOptions {
     pub out: PathBuf,
+    /// Worker threads; at most the number of CPUs unless `force_jobs`.
     pub jobs: Option<usize>,
+    /// Allow `jobs` above the number of CPUs (up to [`MAX_JOBS`]).
+    pub force_jobs: bool,
     pub timings: bool,
+}
+
+/// The most worker threads even with `--force-jobs`.
+pub const MAX_JOBS: usize = 256;
+
+/// The number of worker threads of a run (None: one per CPU), or why `--jobs` is refused.
+pub fn worker_threads(jobs: Option<usize>, force: bool) -> Result<Option<usize>, AppError> {
+    let Some(n) = jobs else { return Ok(None) };
+    let cpus = std::thread::available_parallelism().map_or(1, |n| n.get());
+    if n == 0 {
+        return Err(AppError::Usage(
+            "`--jobs 0`: a run needs at least one worker thread\n  hint: leave --jobs out for one per CPU".into(),
+        ));
+    }
+    if n > MAX_JOBS {
+        return Err(AppError::Usage(format!(
+            "`--jobs {n}` is more than the {MAX_JOBS} worker threads gearcrack starts\n  hint: use --jobs {cpus} (the CPUs of this machine) or leave --jobs out"
+        )));
+    }
+    if n > cpus && !force {
+        return Err(AppError::Usage(format!(
+            "`--jobs {n}` is more than the {cpus} CPUs of this machine, which only slows the run down\n  hint: use --jobs {cpus} or fewer, or add --force-jobs"
+        )));
+    }
+    Ok(Some(n))
 }
 
 /// What a successful run did.
@@ -144,10 +187,13 @@ fn ms(d: Duration) -> String {
 /// Loads, computes and writes the report for the given files (the `run` and `report` commands).
 pub fn run(files: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError> {
     let start = Instant::now();
+    let threads = worker_threads(opts.jobs, opts.force_jobs)?;
+    // refused or locked output directories end the run before any work
+    let out = paths::prepare_output(&opts.out)?;
     let pool = {
         let mut b = rayon::ThreadPoolBuilder::new();
-        if let Some(n) = opts.jobs {
-            b = b.num_threads(n.max(1));
+        if let Some(n) = threads {
+            b = b.num_threads(n);
         }
         b.build()
             .map_err(|e| AppError::Failure(format!("cannot start worker threads: {e}")))?
@@ -179,7 +225,7 @@ pub fn run(files: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError>
             commit,
             run_seconds: start.elapsed().as_secs_f64(),
         };
-        report::write(&results, &meta, &opts.out)
+        report::write_into(&results, &meta, &out)
             .map_err(|e| AppError::Failure(format!("{} ({})", e, opts.out.display())))?;
         let write = t_write.elapsed();
         let claims = results.experiments.iter().flat_map(|e| &e.claims);

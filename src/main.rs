@@ -42,12 +42,16 @@ enum Command {
 
 #[derive(clap::Args)]
 struct RunArgs {
-    /// Output directory; replaced only when the whole report was written.
+    /// Output directory: absent, empty, or a previous gearcrack report (never a directory of
+    /// other files); replaced only when the whole report was written.
     #[arg(long, default_value = "report")]
     out: PathBuf,
-    /// Worker threads (default: one per core).
+    /// Worker threads (default: one per CPU; at most the number of CPUs unless --force-jobs).
     #[arg(long)]
     jobs: Option<usize>,
+    /// Allow --jobs above the number of CPUs (at most 256).
+    #[arg(long)]
+    force_jobs: bool,
     /// Print the time of each stage to stderr.
     #[arg(long)]
     timings: bool,
@@ -58,6 +62,7 @@ impl RunArgs {
         RunOptions {
             out: self.out,
             jobs: self.jobs,
+            force_jobs: self.force_jobs,
             timings: self.timings,
         }
     }
@@ -65,6 +70,12 @@ impl RunArgs {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if matches!(cli.command, Command::Report { .. } | Command::Run { .. })
+        && let Err(e) = gearcrack::paths::clean_up_on_signals()
+    {
+        eprintln!("error: cannot watch for signals: {e}");
+        return ExitCode::from(1);
+    }
     let result = match cli.command {
         Command::Report { experiments, run } => gearcrack::experiment::discover(&experiments)
             .map_err(AppError::from)
@@ -81,8 +92,8 @@ fn main() -> ExitCode {
             for e in exps {
                 println!(
                     "ok: {} — {} ({} sweeps, {} outputs, {} claims)",
-                    e.source.display(),
-                    e.title,
+                    printable(&e.source.display().to_string()),
+                    printable(&e.title),
                     e.sweeps.len(),
                     e.outputs.len(),
                     e.claims.len()
@@ -93,16 +104,30 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {}", printable(&e.to_string()));
             ExitCode::from(e.exit_code() as u8)
         }
     }
 }
 
+/// Text from an experiment file or a path, safe for a terminal: control characters (escape
+/// sequences, carriage returns, …) other than line breaks are shown as `\u{1b}` and the like.
+fn printable(s: &str) -> String {
+    s.chars()
+        .map(|c| {
+            if c.is_control() && c != '\n' {
+                c.escape_unicode().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
 fn print_summary(s: &app::RunSummary, out: &std::path::Path) {
     println!(
         "report written to {}: {} experiments, {} figures, {} tables; claims: {} agree, {} differ ({:.2} s)",
-        out.join("index.html").display(),
+        printable(&out.join("index.html").display().to_string()),
         s.experiments,
         s.figures,
         s.tables,

@@ -3,11 +3,21 @@
 use crate::results::Figure;
 use std::fmt::Write;
 
+/// One text cell. Text that a spreadsheet would read as a formula (starting with `=`, `+`, `-`,
+/// `@`, a tab or a carriage return, and not a number) gets a leading `'`; cells with a comma,
+/// quote or line break are quoted (RFC 4180).
 fn field(s: &str) -> String {
-    if s.contains([',', '"', '\n']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
+    let formula = s.starts_with(['=', '+', '-', '@', '\t', '\r'])
+        && !s.trim().parse::<f64>().is_ok_and(f64::is_finite);
+    let s = if formula {
+        format!("'{s}")
     } else {
         s.to_string()
+    };
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s
     }
 }
 
@@ -47,4 +57,24 @@ pub fn figure_csv(fig: &Figure) -> String {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn text_cannot_become_a_spreadsheet_formula() {
+        assert_eq!(field("=HYPERLINK(\"x\")"), "\"'=HYPERLINK(\"\"x\"\")\"");
+        assert_eq!(field("+cmd|' /C calc'!A0"), "'+cmd|' /C calc'!A0");
+        assert_eq!(field("-1+1"), "'-1+1");
+        assert_eq!(field("@SUM(A1)"), "'@SUM(A1)");
+        assert_eq!(field("\t=1"), "'\t=1");
+        assert_eq!(field("a\rb"), "\"a\rb\"");
+        // numbers and plain text stay as they are
+        assert_eq!(field("-1.5e-3"), "-1.5e-3");
+        assert_eq!(field("+2"), "+2");
+        assert_eq!(field("CLP (%)"), "CLP (%)");
+        assert_eq!(field("a, b"), "\"a, b\"");
+    }
 }

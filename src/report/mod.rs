@@ -40,12 +40,24 @@ pub fn results_json(results: &StudyResults) -> Result<String, ReportError> {
     serde_json::to_string(results).map_err(|e| ReportError::Render(e.to_string()))
 }
 
-/// Writes the whole report into `out`, replacing it only when everything succeeded.
+/// Writes the whole report into `out`, replacing it only when everything succeeded and only if
+/// gearcrack may replace it (see [`paths::prepare_output`]).
 pub fn write(results: &StudyResults, meta: &RunMeta, out: &Path) -> Result<(), ReportError> {
+    let guard = paths::prepare_output(out).map_err(|e| ReportError::Render(e.to_string()))?;
+    write_into(results, meta, &guard)
+}
+
+/// Writes the whole report into the locked output directory, replacing it only when everything
+/// succeeded.
+pub fn write_into(
+    results: &StudyResults,
+    meta: &RunMeta,
+    out: &paths::OutputGuard,
+) -> Result<(), ReportError> {
     let svgs = render_figures(results)?;
     let page = html::render(results, &svgs, meta).map_err(ReportError::Render)?;
     let json = results_json(results)?;
-    paths::write_atomically(out, |dir| -> Result<(), ReportError> {
+    out.write(|dir| -> Result<(), ReportError> {
         for (e, figs) in results.experiments.iter().zip(&svgs) {
             for (f, svg) in e.figures.iter().zip(figs) {
                 let svg_path = dir.join(paths::figure_svg(&e.id, &f.id));

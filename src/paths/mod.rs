@@ -1,5 +1,9 @@
-//! The one place that decides where outputs go, and how a report directory is replaced
-//! atomically (write everything to a temporary sibling, then swap).
+//! The one place that decides where outputs go, which output directories gearcrack may replace,
+//! and how a report directory is replaced atomically (see [`output`]).
+
+mod output;
+
+pub use output::{MARKER, OutputError, OutputGuard, clean_up_on_signals, prepare_output};
 
 use std::io;
 use std::path::{Path, PathBuf};
@@ -36,51 +40,14 @@ pub fn href(rel: &Path) -> String {
         .join("/")
 }
 
-fn sibling(out: &Path, tag: &str) -> PathBuf {
-    let name = out
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "report".into());
-    let parent = out.parent().filter(|p| !p.as_os_str().is_empty());
-    let dir = parent.unwrap_or(Path::new("."));
-    dir.join(format!(".{name}.{tag}-{}", std::process::id()))
-}
-
-/// Builds a directory with `fill` in a temporary sibling of `out`, then replaces `out` with it.
-/// If `fill` or any step fails, `out` is left as it was and the temporary directory is removed.
+/// Builds a directory with `fill` in a temporary sibling of `out`, then swaps it in (see
+/// [`prepare_output`] and [`OutputGuard::write`]); refused output directories are an error.
 pub fn write_atomically<E: From<io::Error>>(
     out: &Path,
     fill: impl FnOnce(&Path) -> Result<(), E>,
 ) -> Result<(), E> {
-    let tmp = sibling(out, "tmp");
-    if tmp.exists() {
-        std::fs::remove_dir_all(&tmp)?;
-    }
-    if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(parent)?;
-    }
-    std::fs::create_dir_all(&tmp)?;
-    if let Err(e) = fill(&tmp) {
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(e);
-    }
-    let old = sibling(out, "old");
-    let had_old = out.exists();
-    if had_old && let Err(e) = std::fs::rename(out, &old) {
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(e.into());
-    }
-    if let Err(e) = std::fs::rename(&tmp, out) {
-        if had_old {
-            let _ = std::fs::rename(&old, out);
-        }
-        let _ = std::fs::remove_dir_all(&tmp);
-        return Err(e.into());
-    }
-    if had_old {
-        std::fs::remove_dir_all(&old)?;
-    }
-    Ok(())
+    let guard = prepare_output(out).map_err(|e| io::Error::other(e.to_string()))?;
+    guard.write(fill)
 }
 
 #[cfg(test)]
