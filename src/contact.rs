@@ -93,16 +93,17 @@ pub fn mesh_for(pair: &PairParams) -> Result<MeshGeometry, ContactError> {
     })
 }
 
-/// Contact-ratio formula, "Eq." of paper Fig. 5 (spec §1.3, paper ref. \[18\]):
-/// ε = [sqrt(r_a1² − r_b1²) + sqrt(r_a2² − r_b2²) − a sin α0] / (π m cos α0).
+/// Contact-ratio formula, "Eq." of paper Fig. 5 (docs/model.md §1.3, paper ref. \[18\]), at the
+/// working centre distance a_w and pressure angle α_w of a shifted pair (a, α0 without shift):
+/// ε = [sqrt(r_a1² − r_b1²) + sqrt(r_a2² − r_b2²) − a_w sin α_w] / (π m cos α0).
 pub fn contact_ratio_formula(mesh: &MeshGeometry) -> f64 {
     let (p, g) = (&mesh.pinion, &mesh.gear);
-    let a = p.pitch_radius + g.pitch_radius;
-    let alpha0 = p.pressure_angle;
+    let a = mesh.centre_distance;
+    let alpha_w = mesh.working_pressure_angle;
     ((p.tip_radius.powi(2) - p.base_radius.powi(2)).sqrt()
         + (g.tip_radius.powi(2) - g.base_radius.powi(2)).sqrt()
-        - a * alpha0.sin())
-        / (PI * p.module * alpha0.cos())
+        - a * alpha_w.sin())
+        / (PI * p.module * p.pressure_angle.cos())
 }
 
 /// Worst-case relative counting error of the mean number of contact points with `steps` steps per
@@ -200,7 +201,8 @@ pub struct MeshLayout {
     tooth_rotation: Vec<(f64, f64)>,
     /// F·t̂ (zero up to rounding), so that s = X·t̂ − F·t̂.
     f_dot_t: f64,
-    /// The whole involute flank, base circle to tip: parameters [−α2, a_tip] and end points.
+    /// The whole involute flank, from its start (base circle or fillet joint) to the tip: parameters
+    /// [a_start, a_tip] and end points.
     flank: FlankPart,
     /// The active profile, from the radius of the start of contact A to the tip (spec §1.3).
     active: FlankPart,
@@ -248,14 +250,15 @@ impl MeshLayout {
                 }
             })?;
         let p = &mesh.pinion;
-        let alpha0 = p.pressure_angle;
-        let normal = [alpha0.cos(), -alpha0.sin()];
-        let direction = [alpha0.sin(), alpha0.cos()];
+        let alpha_w = mesh.working_pressure_angle;
+        let normal = [alpha_w.cos(), -alpha_w.sin()];
+        let direction = [alpha_w.sin(), alpha_w.cos()];
         // The origin of φ (spec §1.4): tooth 0 engages, its involute touching the LOA at A, at
         // φ = 0. The involute point of parameter a lies on the LOA, with its normal along t̂, when
-        // the centre line is at θ = a − α0, and it is then at s = R_b1 (a + α2) (spec §1.1); at A,
-        // a = s_A/R_b1 − α2. This fixes the numbering only; the search below does not use it.
-        let theta0 = mesh.s_a / p.base_radius - p.alpha2 - alpha0;
+        // the centre line is at θ = a − α_w, and it is then at s = R_b1 (a + α2) (docs/model.md
+        // §1.1); at A, a = s_A/R_b1 − α2. This fixes the numbering only; the search below does
+        // not use it.
+        let theta0 = mesh.s_a / p.base_radius - p.alpha2 - alpha_w;
         let z = p.teeth as usize;
         let tooth_rotation: Vec<(f64, f64)> = (0..z)
             .map(|n| {
@@ -263,12 +266,15 @@ impl MeshLayout {
                 (c, s)
             })
             .collect();
-        let flank = FlankPart::new(p, &tooth_rotation, -p.alpha2, p.tip_param);
+        // The involute flank, from where it starts (the base circle, or its joint with the root
+        // fillet) to the tip: the same profile as the stiffness model's (docs/model.md §1.2).
+        let flank = FlankPart::new(p, &tooth_rotation, p.involute_start_param, p.tip_param);
         // Every point of the LOA line at distance s from F has radius sqrt(r_b1² + s²) from O1, so
         // a crossing with s ≥ s_A lies on the flank at r ≥ r_A = sqrt(r_b1² + s_A²): the active
         // profile, involute parameter a_A = sqrt(r_A²/r_b1² − 1) − α2 (spec §1.1, §1.3).
         let r_a_start = p.base_radius.hypot(mesh.s_a);
-        let a_active = ((r_a_start / p.base_radius).powi(2) - 1.0).max(0.0).sqrt() - p.alpha2;
+        let a_active = (((r_a_start / p.base_radius).powi(2) - 1.0).max(0.0).sqrt() - p.alpha2)
+            .max(p.involute_start_param);
         let active = FlankPart::new(p, &tooth_rotation, a_active, p.tip_param);
         let f_dot_t = p.base_radius * (normal[0] * direction[0] + normal[1] * direction[1]);
         Ok(Self {
@@ -357,7 +363,7 @@ impl MeshLayout {
         Self::to_global(rot, self.mesh.pinion.involute_point(a))
     }
 
-    /// Tooth n's loaded involute flank in the global frame, `points` points from base to tip.
+    /// Tooth n's loaded involute flank in the global frame, `points` points from its start to the tip.
     pub fn flank_polyline(&self, tooth: usize, phi: f64, points: usize) -> Vec<[f64; 2]> {
         let n = points.max(2);
         let (a0, a1) = self.flank.range;
@@ -455,7 +461,7 @@ impl MeshLayout {
             .collect()
     }
 
-    /// Every crossing of a whole involute flank (base circle to tip) with the extended line of
+    /// Every crossing of a whole involute flank (its start to the tip) with the extended line of
     /// the LOA at pinion angle φ, in tooth order (paper Fig. 3, first test, literally). Crossings
     /// behind F have s < 0.
     pub fn intersections(&self, phi: f64) -> Vec<Intersection> {

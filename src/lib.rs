@@ -12,6 +12,7 @@ pub mod dynamics;
 pub mod experiment;
 pub mod format;
 pub mod geometry;
+pub mod iso6336;
 pub mod numerics;
 pub mod params;
 pub mod paths;

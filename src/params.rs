@@ -20,6 +20,9 @@ pub struct GearParams {
     pub mass: f64,
     /// Polar mass moment of inertia I_i (kg m²).
     pub inertia: f64,
+    /// Profile shift coefficient x (dimensionless; the rack's datum line is x·m out of the pitch
+    /// circle), docs/model.md §0.2. 0 = the paper's standard tooth.
+    pub profile_shift: f64,
 }
 
 /// The gear pair: what both gears share, plus each gear (spec §0.1).
@@ -43,6 +46,27 @@ pub struct PairParams {
     pub pinion: GearParams,
     /// The driven gear (gear 2), always healthy.
     pub gear: GearParams,
+    /// Shape of both teeth's root fillets (docs/model.md §1.2) [U].
+    pub root_fillet: RootFillet,
+    /// Tip radius of the generating rack ρ_fP / m, used by [`RootFillet::RackGenerated`]
+    /// (ISO 53 basic rack: 0.38).
+    pub rack_tip_radius_coefficient: f64,
+}
+
+/// Default rack tip radius coefficient ρ_fP / m of the ISO 53 basic rack profile A.
+pub const ISO53_RACK_TIP_RADIUS_COEFFICIENT: f64 = 0.38;
+
+/// Shape of the root fillet between the root circle and the involute (docs/model.md §1.2) [U].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RootFillet {
+    /// Circular arc of radius ρ_f tangent to the root circle and to the flank (the paper's
+    /// assumption): to a radial line down to the base circle when the fillet ends below it,
+    /// otherwise directly to the involute.
+    Circular,
+    /// The trochoid the tip of a rack of tip radius ρ_fP = `rack_tip_radius_coefficient` · m
+    /// cuts while generating the tooth, including undercut where it occurs.
+    RackGenerated,
 }
 
 /// Operating data and the lumped supports (paper Table 4).

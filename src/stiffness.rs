@@ -134,8 +134,9 @@ const SHEAR_FACTOR: f64 = 1.2;
 /// Gauss–Legendre order per integration interval.
 const GL_ORDER: usize = 8;
 
-/// Uniform integration intervals per profile segment (fillet, radial line, involute), before the
-/// kink nodes are added. Gives ≲ 1e-12 relative error (see the convergence test).
+/// Uniform integration intervals per profile segment (fillet — circular or trochoid —, radial
+/// line, involute), before the kink nodes are added. Gives ≲ 1e-12 relative error (see the
+/// convergence test).
 const INTERVALS: [usize; 3] = [16, 8, 64];
 
 /// Tolerance (rad) within which a load parameter just outside the involute is clamped onto it.
@@ -151,6 +152,13 @@ const SAINSOT: [[f64; 6]; 4] = [
         -6.2042e-5, 9.0889e-3, -4.0964e-4, 7.8297e-3, -0.1472, 0.6904,
     ],
 ];
+
+/// Range of the foundation ratio h_fi = r_f / r_int over which Sainsot et al. fitted their
+/// coefficients (docs/model.md §2.4).
+pub const SAINSOT_H_FI_RANGE: std::ops::RangeInclusive<f64> = 1.4..=7.0;
+
+/// Range of the root half angle θ_f (rad) of the Sainsot fit (docs/model.md §2.4).
+pub const SAINSOT_THETA_F_RANGE: std::ops::RangeInclusive<f64> = 0.01..=0.12;
 
 /// Why a stiffness cannot be computed. Messages are user-facing.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -303,7 +311,7 @@ impl FoundationCoefficients {
             theta_f: th,
             root_arc: 2.0 * tooth.root_radius * th,
             root_radius: tooth.root_radius,
-            in_fit_range: (1.4..=7.0).contains(&h_fi) && (0.01..=0.12).contains(&th),
+            in_fit_range: SAINSOT_H_FI_RANGE.contains(&h_fi) && SAINSOT_THETA_F_RANGE.contains(&th),
         }
     }
 
@@ -324,7 +332,8 @@ impl FoundationCoefficients {
 #[derive(Debug)]
 struct ToothBase {
     geometry: ToothGeometry,
-    segments: [ProfileSegment; 3],
+    /// Root to tip; the involute is the last.
+    segments: Vec<ProfileSegment>,
     /// Clamp height y_root; moments are taken about it.
     y_ref: f64,
     face_width: f64,
@@ -370,6 +379,11 @@ impl ToothBase {
             gl_w,
             name,
         })
+    }
+
+    /// The involute segment (the last of the profile).
+    fn involute(&self) -> &ProfileSegment {
+        &self.segments[self.segments.len() - 1]
     }
 
     /// Gauss–Legendre sum of the four moment integrands over [a, b] of segment `seg`:
@@ -429,9 +443,15 @@ impl SectionTable {
         let mut t_min = (f64::INFINITY, 0.0);
         let mut nodes = Vec::new();
         let mut cumulative = Vec::new();
+        let last = base.segments.len() - 1;
         for (k, seg) in base.segments.iter().enumerate() {
             let (u0, u1) = seg.range();
-            let n = intervals[k].max(1);
+            let n = match seg {
+                ProfileSegment::Fillet { .. } | ProfileSegment::Trochoid { .. } => intervals[0],
+                ProfileSegment::Radial { .. } => intervals[1],
+                ProfileSegment::Involute { .. } => intervals[2],
+            }
+            .max(1);
             let mut brk: Vec<f64> = (0..=n)
                 .map(|i| u0 + (u1 - u0) * i as f64 / n as f64)
                 .collect();
@@ -447,7 +467,7 @@ impl SectionTable {
                 *last = u1;
             }
             for w in brk.windows(2) {
-                if k == 2 {
+                if k == last {
                     nodes.push(w[0]);
                     cumulative.push(acc);
                 }
@@ -460,7 +480,7 @@ impl SectionTable {
                 }
             }
         }
-        nodes.push(base.segments[2].range().1);
+        nodes.push(base.segments[last].range().1);
         cumulative.push(acc);
         if t_min.0.is_nan() || t_min.0 <= 0.0 || !acc.iter().all(|v| v.is_finite()) {
             return Err(t_min);
@@ -472,8 +492,8 @@ impl SectionTable {
         })
     }
 
-    /// Moments from the root clamp (or from the base circle when `from_base`) to involute
-    /// parameter a, which must lie in [−α2, a_tip].
+    /// Moments from the root clamp (or from the start of the involute when `from_base`) to
+    /// involute parameter a, which must lie in [a_start, a_tip].
     fn moments_to(&self, base: &ToothBase, a: f64, from_base: bool) -> [f64; 4] {
         let n = self.nodes.len();
         let i = self
@@ -482,7 +502,7 @@ impl SectionTable {
             .saturating_sub(1)
             .min(n - 2);
         let mut m = self.cumulative[i];
-        let (p, _) = base.moments(&self.section, &base.segments[2], self.nodes[i], a);
+        let (p, _) = base.moments(&self.section, base.involute(), self.nodes[i], a);
         for (v, d) in m.iter_mut().zip(p) {
             *v += d;
         }
@@ -521,11 +541,11 @@ impl ToothStiffness {
 
     fn check_alpha1(&self, alpha1: f64) -> Result<f64, StiffnessError> {
         let g = &self.base.geometry;
-        let (lo, hi) = (-g.alpha2, g.tip_param);
+        let (lo, hi) = (g.involute_start_param, g.tip_param);
         if !(alpha1.is_finite() && alpha1 >= lo - ALPHA_TOLERANCE && alpha1 <= hi + ALPHA_TOLERANCE)
         {
             return Err(StiffnessError::OutOfRange(format!(
-                "{}: load parameter α1 = {alpha1} rad is outside the involute [−α2, a_tip] = [{lo:.6}, {hi:.6}] rad",
+                "{}: load parameter α1 = {alpha1} rad is outside the involute [a_start, a_tip] = [{lo:.6}, {hi:.6}] rad",
                 self.base.name
             )));
         }
@@ -548,7 +568,7 @@ impl ToothStiffness {
     /// 1/k_a = ∫ sin²α1/(E A) dy from the clamp (or the base circle) to the contact; plus spec §2.4.
     fn compliances_in_range(&self, a: f64, from_base: bool) -> Compliances {
         let b = &*self.base;
-        let [h_c, y_c] = b.segments[2].point(a);
+        let [h_c, y_c] = b.involute().point(a);
         let [j0, j1, j2, ja] = self.table.moments_to(b, a, from_base);
         let (s, c) = a.sin_cos();
         let d = c * (y_c - b.y_ref) - h_c * s;
@@ -603,7 +623,7 @@ impl PairStiffness {
     fn compliances_in_range(&self, s: f64) -> PairCompliances {
         let clamp = |t: &ToothStiffness, a: f64| {
             let g = &t.base.geometry;
-            a.clamp(-g.alpha2, g.tip_param)
+            a.clamp(g.involute_start_param, g.tip_param)
         };
         let ap = clamp(&self.pinion, self.mesh.pinion_alpha1(s));
         let ag = clamp(&self.gear, self.mesh.gear_alpha1(s));
@@ -638,7 +658,10 @@ impl PairStiffness {
         (0..points)
             .map(|i| {
                 let s = sa + (sb - sa) * i as f64 / (points - 1) as f64;
-                let a = self.mesh.gear_alpha1(s).clamp(-g.alpha2, g.tip_param);
+                let a = self
+                    .mesh
+                    .gear_alpha1(s)
+                    .clamp(g.involute_start_param, g.tip_param);
                 1.0 / self.hertz + self.gear.compliances_in_range(a, false).total()
             })
             .collect()
@@ -651,7 +674,10 @@ impl PairStiffness {
         PairStiffnessTable::tabulate(sa, sb, points, |s| {
             // `tabulate` evaluates exactly at s_A + (s_B − s_A) i/(n − 1): recover i.
             let i = (((s - sa) / (sb - sa)) * (points - 1) as f64).round() as usize;
-            let a = self.mesh.pinion_alpha1(s).clamp(-g.alpha2, g.tip_param);
+            let a = self
+                .mesh
+                .pinion_alpha1(s)
+                .clamp(g.involute_start_param, g.tip_param);
             let pinion = self.pinion.compliances_in_range(a, false).total();
             1.0 / (hertz_and_gear[i.min(points - 1)] + pinion)
         })
@@ -711,6 +737,95 @@ impl PairTableCache {
         self.tables.clear();
         self.hertz_and_gear.clear();
         self.owner = None;
+    }
+}
+
+/// Where one gear leaves the fit range of the Sainsot fillet-foundation coefficients
+/// (docs/model.md §2.4); outside it the coefficients are extrapolated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FoundationRange {
+    /// h_fi = r_f / r_int.
+    pub h_fi: f64,
+    /// θ_f (rad).
+    pub theta_f: f64,
+    /// h_fi within [`SAINSOT_H_FI_RANGE`].
+    pub h_fi_in_range: bool,
+    /// θ_f within [`SAINSOT_THETA_F_RANGE`].
+    pub theta_f_in_range: bool,
+}
+
+impl FoundationRange {
+    fn of(tooth: &ToothGeometry) -> Self {
+        let f = FoundationCoefficients::new(tooth);
+        Self {
+            h_fi: f.h_fi,
+            theta_f: f.theta_f,
+            h_fi_in_range: SAINSOT_H_FI_RANGE.contains(&f.h_fi),
+            theta_f_in_range: SAINSOT_THETA_F_RANGE.contains(&f.theta_f),
+        }
+    }
+}
+
+/// The validity of a pair's models as data, for callers to turn into flags: the Sainsot fit
+/// range of both gears (docs/model.md §2.4) and the contact ratio against [1, 2), the range of one
+/// or two pairs in contact (docs/model.md §1.3). A mesh outside [1, 2) is refused by
+/// [`MeshGeometry::new`], so for a built mesh that flag is always clear.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PairValidity {
+    pub pinion: FoundationRange,
+    pub gear: FoundationRange,
+    /// Contact ratio ε = (s_B − s_A)/p_b.
+    pub contact_ratio: f64,
+    /// True when the pinion's or the gear's rack-cut fillet undercuts its involute.
+    pub undercut: [bool; 2],
+}
+
+impl PairValidity {
+    /// The validity of `mesh` (no stiffness needs to be computed).
+    pub fn of(mesh: &MeshGeometry) -> Self {
+        Self {
+            pinion: FoundationRange::of(&mesh.pinion),
+            gear: FoundationRange::of(&mesh.gear),
+            contact_ratio: mesh.contact_ratio(),
+            undercut: [mesh.pinion.undercut, mesh.gear.undercut],
+        }
+    }
+
+    /// True when the contact ratio lies in [1, 2).
+    pub fn contact_ratio_in_range(&self) -> bool {
+        (1.0..2.0).contains(&self.contact_ratio)
+    }
+
+    /// One sentence per raised flag, with the values and the valid range; empty when clean.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for (name, f) in [("pinion", &self.pinion), ("gear", &self.gear)] {
+            if !f.h_fi_in_range {
+                out.push(format!(
+                    "{name}: foundation ratio h_fi = r_f/r_int = {:.3} lies outside the fit range {}–{} of the Sainsot coefficients (docs/model.md §2.4); \
+                     the fillet-foundation stiffness is extrapolated",
+                    f.h_fi,
+                    SAINSOT_H_FI_RANGE.start(),
+                    SAINSOT_H_FI_RANGE.end()
+                ));
+            }
+            if !f.theta_f_in_range {
+                out.push(format!(
+                    "{name}: root half angle θ_f = {:.4} rad lies outside the fit range {}–{} rad of the Sainsot coefficients (docs/model.md §2.4); \
+                     the fillet-foundation stiffness is extrapolated",
+                    f.theta_f,
+                    SAINSOT_THETA_F_RANGE.start(),
+                    SAINSOT_THETA_F_RANGE.end()
+                ));
+            }
+        }
+        if !self.contact_ratio_in_range() {
+            out.push(format!(
+                "contact ratio {:.4} lies outside [1, 2), the range of one or two pairs in contact (docs/model.md §1.3)",
+                self.contact_ratio
+            ));
+        }
+        out
     }
 }
 
@@ -898,6 +1013,11 @@ impl StiffnessModel {
         self.pinion.elastic
     }
 
+    /// The validity of the pair's models as data (docs/model.md §1.3, §2.4).
+    pub fn validity(&self) -> PairValidity {
+        PairValidity::of(&self.mesh)
+    }
+
     /// Sainsot coefficients of one gear (spec §2.4).
     pub fn foundation(&self, which: Gear) -> FoundationCoefficients {
         self.base(which).foundation
@@ -943,6 +1063,14 @@ impl StiffnessModel {
                 table: healthy.clone(),
                 crack: None,
             });
+        }
+        if !base.geometry.crack_start_on_profile {
+            return Err(StiffnessError::OutOfRange(format!(
+                "{}: no point of the root fillet lies at the polar angle α2 = {:.4}° where the crack path of docs/model.md §3.1 starts                  ({} teeth, the fillet stays closer to the centre line); this tooth can only be modelled healthy",
+                base.name,
+                base.geometry.alpha2.to_degrees(),
+                base.geometry.teeth
+            )));
         }
         let section =
             EffectiveSection::new(&path, &base.geometry, self.key.crack_model, self.key.uncut)?;
@@ -1117,7 +1245,8 @@ impl StiffnessModel {
 
     /// The pinion's single-tooth stiffness at `positions` equally spaced angle ratios from the
     /// start of the involute (AR = 0) to the tip (AR = 1), paper Fig. 11, spec §2.8:
-    /// roll AR = ε/ε_tip with ε = α1 + α2, or polar AR = (ε − atan ε)/(ε_tip − atan ε_tip).
+    /// roll AR = (ε − ε_0)/(ε_tip − ε_0) with ε = α1 + α2, or polar AR = (θ − θ_0)/(θ_tip − θ_0),
+    /// θ = ε − atan ε; ε_0 = 0 when the involute starts on the base circle.
     pub fn stiffness_ratio_curve(
         &self,
         crack_length: f64,
@@ -1130,13 +1259,14 @@ impl StiffnessModel {
             )));
         }
         let g = &self.pinion.geometry;
+        let eps_start = g.involute_start_param + g.alpha2;
         let eps_tip = g.tip_param + g.alpha2;
         let ars: Vec<f64> = (0..positions)
             .map(|i| i as f64 / (positions - 1) as f64)
             .collect();
         let alpha1: Vec<f64> = ars
             .iter()
-            .map(|&r| angle_ratio_to_roll(r, eps_tip, ar) - g.alpha2)
+            .map(|&r| angle_ratio_to_roll(r, eps_start, eps_tip, ar) - g.alpha2)
             .collect();
         let tooth = self.tooth(Gear::Pinion, crack_length)?;
         let healthy = self.tooth(Gear::Pinion, 0.0)?;
@@ -1159,14 +1289,17 @@ impl StiffnessModel {
     }
 }
 
-/// Roll angle ε of the involute point at angle ratio `r` (spec §2.8).
-fn angle_ratio_to_roll(r: f64, eps_tip: f64, ar: AngleRatio) -> f64 {
+/// Roll angle ε of the involute point at angle ratio `r` (docs/model.md §2.8), the ratio running
+/// from the start of the involute ε_start (0 at the base circle) to the tip.
+fn angle_ratio_to_roll(r: f64, eps_start: f64, eps_tip: f64, ar: AngleRatio) -> f64 {
     match ar {
-        AngleRatio::Roll => r * eps_tip,
+        AngleRatio::Roll => eps_start + r * (eps_tip - eps_start),
         AngleRatio::Polar => {
-            // θ(ε) = ε − atan ε is increasing (θ' = ε²/(1+ε²)); solve θ(ε) = r θ(ε_tip).
-            let target = r * (eps_tip - eps_tip.atan());
-            let (mut lo, mut hi) = (0.0, eps_tip);
+            // θ(ε) = ε − atan ε is increasing (θ' = ε²/(1+ε²)); solve
+            // θ(ε) = θ(ε_start) + r (θ(ε_tip) − θ(ε_start)).
+            let theta = |e: f64| e - e.atan();
+            let target = theta(eps_start) + r * (theta(eps_tip) - theta(eps_start));
+            let (mut lo, mut hi) = (eps_start, eps_tip);
             for _ in 0..200 {
                 let m = 0.5 * (lo + hi);
                 if m == lo || m == hi {

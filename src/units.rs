@@ -60,3 +60,13 @@ pub fn to_ms(v: f64) -> f64 {
 pub fn to_1e8_n_per_m(v: f64) -> f64 {
     v * 1e-8
 }
+
+/// N/(mm·µm), the unit of the ISO 6336-1 tooth stiffnesses, to SI N/m² (stiffness per face width).
+pub fn n_per_mm_um(v: f64) -> f64 {
+    v * 1e9
+}
+
+/// N/m² (stiffness per face width) to N/(mm·µm), for display.
+pub fn to_n_per_mm_um(v: f64) -> f64 {
+    v * 1e-9
+}

@@ -494,6 +494,7 @@ fn convert_gear(ctx: &Ctx, g: RawGear, path: &str) -> Result<GearParams, InputEr
         bore_radius: bore,
         mass: ctx.num(g.mass_kg, &f("mass_kg"), 0.0, 1e6, true)?,
         inertia: ctx.num(g.inertia_kg_m2, &f("inertia_kg_m2"), 0.0, 1e6, true)?,
+        profile_shift: 0.0,
     })
 }
 
@@ -535,6 +536,8 @@ fn convert_pair(ctx: &Ctx, p: RawPair) -> Result<PairParams, InputError> {
         poisson_ratio: ctx.num(p.poisson_ratio, &f("poisson_ratio"), 0.0, 0.4999, false)?,
         pinion: convert_gear(ctx, p.pinion.unwrap_or_default(), "gear_pair.pinion")?,
         gear: convert_gear(ctx, p.gear.unwrap_or_default(), "gear_pair.gear")?,
+        root_fillet: crate::params::RootFillet::Circular,
+        rack_tip_radius_coefficient: crate::params::ISO53_RACK_TIP_RADIUS_COEFFICIENT,
     })
 }
 
