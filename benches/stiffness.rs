@@ -1,11 +1,13 @@
-//! Mesh-stiffness tables of the whole study (budget: ≤ 100 ms in release).
+//! Mesh-stiffness tables of the whole study (budget: ≤ 100 ms in release), and of 100-tooth pairs
+//! (budget: ≤ 20 ms).
 //!
 //! Every crack state of the paper's study: single cracks CLP 0, 5, …, 45 % (Table 2), the 30 %
 //! scenarios 1–2 on 1…7 teeth, Tables 6–7 (3, 6, …, 30 %), the 0.66 mm validation crack (Fig. 14)
 //! and the 20/15/10/5 % cases of Figs. 18–19, all through one table cache, with the default grid.
+//! The 100-tooth pairs: 30/100 (healthy and one 25 % crack) and 100/100 (healthy), both fillets.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use gearcrack::params::{CrackPathParams, CrackState, ModelOptions, PairParams};
+use gearcrack::params::{CrackPathParams, CrackState, ModelOptions, PairParams, RootFillet};
 use gearcrack::stiffness::{DEFAULT_GRID_POINTS, PairTableCache, StiffnessModel};
 use std::hint::black_box;
 
@@ -88,6 +90,48 @@ fn build_study(states: &[CrackState]) -> usize {
     cache.len()
 }
 
+/// The paper's pair with other tooth counts and the given root fillet.
+fn big_pair(z1: u32, z2: u32, fillet: RootFillet) -> PairParams {
+    let mut p = paper_pair();
+    p.pinion.teeth = z1;
+    p.gear.teeth = z2;
+    p.root_fillet = fillet;
+    p
+}
+
+/// Model construction and the mesh-stiffness tables of the given crack states, with the default grid.
+fn build_pair(pair: &PairParams, states: &[CrackState]) -> usize {
+    let model = StiffnessModel::new(pair, &crack_params(), &options()).unwrap();
+    let mut cache = PairTableCache::new();
+    for s in states {
+        black_box(
+            model
+                .mesh_stiffness(s, DEFAULT_GRID_POINTS, &mut cache)
+                .unwrap(),
+        );
+    }
+    cache.len()
+}
+
+fn bench_big_pairs(c: &mut Criterion) {
+    for fillet in [RootFillet::Circular, RootFillet::RackGenerated] {
+        let p = big_pair(30, 100, fillet);
+        let mut cracked = CrackState::healthy(30);
+        cracked.lengths[0] = 0.25 * PL;
+        let states = [CrackState::healthy(30), cracked];
+        c.bench_function(
+            &format!("30/100 {fillet:?}: model + healthy and cracked tables (801 pts)"),
+            |b| b.iter(|| build_pair(black_box(&p), &states)),
+        );
+        let p = big_pair(100, 100, fillet);
+        let states = [CrackState::healthy(100)];
+        c.bench_function(
+            &format!("100/100 {fillet:?}: model + healthy tables (801 pts)"),
+            |b| b.iter(|| build_pair(black_box(&p), &states)),
+        );
+    }
+}
+
 fn bench(c: &mut Criterion) {
     let states = study_states();
     let distinct = build_study(&states);
@@ -113,5 +157,5 @@ fn bench(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench);
+criterion_group!(benches, bench, bench_big_pairs);
 criterion_main!(benches);

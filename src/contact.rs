@@ -1229,4 +1229,125 @@ mod tests {
         let msg = fig5_study(&base, &huge).unwrap_err().to_string();
         assert!(msg.contains("too many gear teeth"), "{msg}");
     }
+
+    /// Pairs beyond the paper's: profile shift, the fillet straight onto the involute, root
+    /// circles above the base circle, the rack-cut fillet with an undercut pinion.
+    fn other_pairs() -> Vec<PairParams> {
+        use crate::params::RootFillet;
+        let mut out = Vec::new();
+        for (zp, zg, x1, x2, fillet) in [
+            (25, 30, 0.4, -0.2, RootFillet::Circular),
+            (20, 60, 0.3, 0.1, RootFillet::Circular),
+            (31, 43, -0.2, 0.2, RootFillet::Circular),
+            (18, 40, 0.5, 0.5, RootFillet::Circular),
+            (45, 200, 0.0, 0.0, RootFillet::Circular),
+            (14, 45, 0.0, 0.0, RootFillet::RackGenerated),
+            (25, 30, 0.4, -0.2, RootFillet::RackGenerated),
+        ] {
+            let mut p = pair(zp, zg);
+            p.pinion.profile_shift = x1;
+            p.gear.profile_shift = x2;
+            p.root_fillet = fillet;
+            p.pinion.backup_ratio = 1.0;
+            p.gear.backup_ratio = 1.0;
+            out.push(p);
+        }
+        out
+    }
+
+    /// Closed form of the contact ratio computed here from scratch: α_w by bisection on
+    /// inv α_w = inv α0 + 2 tan α0 (x1 + x2)/(z1 + z2), a_w = a cos α0 / cos α_w, the tip radii
+    /// with the tip shortening k = (x1 + x2) − (a_w − a)/m, and the contact segment clipped to the
+    /// involute starts.
+    fn closed_form_ratio(p: &PairParams, mesh: &MeshGeometry) -> f64 {
+        let (z1, z2) = (p.pinion.teeth as f64, p.gear.teeth as f64);
+        let (x1, x2, m, a0) = (
+            p.pinion.profile_shift,
+            p.gear.profile_shift,
+            p.module,
+            p.pressure_angle,
+        );
+        let inv = |a: f64| a.tan() - a;
+        let target = inv(a0) + 2.0 * a0.tan() * (x1 + x2) / (z1 + z2);
+        let (mut lo, mut hi) = (1e-6, 1.5);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if inv(mid) < target {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        let aw = 0.5 * (lo + hi);
+        let a = m * (z1 + z2) / 2.0;
+        let a_w = a * a0.cos() / aw.cos();
+        let k = ((x1 + x2) - (a_w - a) / m).max(0.0);
+        let (rb1, rb2) = (m * z1 / 2.0 * a0.cos(), m * z2 / 2.0 * a0.cos());
+        let ra1 = m * z1 / 2.0 + (1.0 + x1 - k) * m;
+        let ra2 = m * z2 / 2.0 + (1.0 + x2 - k) * m;
+        let l = a_w * aw.sin();
+        let s_a = (l - (ra2 * ra2 - rb2 * rb2).sqrt())
+            .max((mesh.pinion.involute_start_radius().powi(2) - rb1 * rb1).sqrt());
+        let s_b = (ra1 * ra1 - rb1 * rb1)
+            .sqrt()
+            .min(l - (mesh.gear.involute_start_radius().powi(2) - rb2 * rb2).sqrt());
+        (s_b - s_a) / (PI * m * a0.cos())
+    }
+
+    #[test]
+    fn other_pairs_count_contacts_to_the_closed_form_within_0_2_percent() {
+        for p in other_pairs() {
+            let mesh = mesh_for(&p).unwrap();
+            let what = format!(
+                "{}/{} x {}/{} {:?}",
+                p.pinion.teeth,
+                p.gear.teeth,
+                p.pinion.profile_shift,
+                p.gear.profile_shift,
+                p.root_fillet
+            );
+            let closed = closed_form_ratio(&p, &mesh);
+            assert!(
+                (mesh.contact_ratio() - closed).abs() < 1e-9 * closed,
+                "{what}: {} vs {closed}",
+                mesh.contact_ratio()
+            );
+            if !mesh.pinion.undercut && !mesh.gear.undercut {
+                assert!(
+                    (contact_ratio_formula(&mesh) - closed).abs() < 1e-9 * closed,
+                    "{what}"
+                );
+            }
+            let steps = minimum_steps(p.pinion.teeth, closed);
+            let c = contact_ratio_case(&p, steps).unwrap();
+            let rel = (c.code - closed).abs() / closed;
+            assert!(
+                rel < PAPER_RELATIVE_ERROR_BOUND,
+                "{what}: code {} vs {closed}",
+                c.code
+            );
+        }
+    }
+
+    #[test]
+    fn other_pairs_find_the_closed_form_contacts_on_their_own_flanks() {
+        for p in other_pairs() {
+            let l = layout(&p);
+            let m = l.mesh();
+            for k in 0..600 {
+                let phi = 0.0123 + k as f64 * 0.0104;
+                let numeric = l.contact_points(phi);
+                let closed = m.contacts(phi);
+                assert_eq!(numeric.len(), closed.len(), "φ = {phi}");
+                let mut sorted = numeric.clone();
+                sorted.sort_by(|a, b| a.s.partial_cmp(&b.s).unwrap().reverse());
+                for (x, &(tooth, s)) in sorted.iter().zip(closed.as_slice()) {
+                    assert_eq!(x.tooth, tooth);
+                    assert!((x.s - s).abs() < 1e-9, "{} vs {s}", x.s);
+                    // on the modelled involute, never below its start
+                    assert!(x.param >= m.pinion.involute_start_param - 1e-12);
+                }
+            }
+        }
+    }
 }

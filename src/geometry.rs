@@ -88,6 +88,34 @@ pub fn tip_shortening_coefficient(pair: &PairParams) -> Result<f64, GeometryErro
     Ok((x1 + x2 - (a_w - a) / pair.module).max(0.0))
 }
 
+/// Largest number of teeth whose circular root fillet of radius ρ_f still ends on a radial flank
+/// below the base circle (the paper's tooth, docs/model.md §0.2, §1.2): r_t < r_b with
+/// r_t² = (r_f + ρ_f)² − ρ_f², r_f = m (Z/2 − h_a* − c* + x), r_b = m Z cos α0 / 2. Above it the
+/// fillet meets the involute directly. `None` when even the largest count checked (10 000) has a
+/// radial flank.
+pub fn max_teeth_with_radial_flank(
+    module: f64,
+    pressure_angle: f64,
+    dedendum_coefficient: f64,
+    profile_shift: f64,
+    fillet_radius: f64,
+) -> Option<u32> {
+    let radial = |z: u32| {
+        let rf = module * (z as f64 / 2.0 - dedendum_coefficient + profile_shift);
+        let rb = module * z as f64 * pressure_angle.cos() / 2.0;
+        (rf + fillet_radius).powi(2) - fillet_radius.powi(2) < rb * rb
+    };
+    // from the smallest tooth count with a positive root radius
+    let first = (2.0 * (dedendum_coefficient - profile_shift))
+        .floor()
+        .max(0.0) as u32
+        + 1;
+    (first..=10_000)
+        .take_while(|&z| radial(z))
+        .last()
+        .filter(|&z| z < 10_000)
+}
+
 /// One gear's tooth: the derived radii and angles of docs/model.md §0.2, and its flank profile.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ToothGeometry {
@@ -780,19 +808,9 @@ impl MeshGeometry {
         let s_start_g = l_fi - on_loa(&gear, gear.involute_start_radius());
         let s_p = pinion.base_radius * alpha_w.tan();
         let base_pitch = 2.0 * PI * pinion.base_radius / pinion.teeth as f64;
-        if !(s_a_tip > 0.0) {
-            return Err(GeometryError::Invalid(format!(
-                "{pair}: the gear tip reaches below the pinion base circle (s_A = {:.4} mm ≤ 0): interference",
-                s_a_tip * 1e3
-            )));
-        }
-        if !(s_b_tip < l_fi) {
-            return Err(GeometryError::Invalid(format!(
-                "{pair}: the pinion tip reaches below the gear base circle (s_B = {:.4} mm ≥ L_FI = {:.4} mm): interference",
-                s_b_tip * 1e3,
-                l_fi * 1e3
-            )));
-        }
+        // A tip reaching below the other gear's involute start: on an undercut flank it passes
+        // through the undercut and the contact starts with the involute; otherwise it runs into
+        // the base circle (interference) or into the root fillet.
         let fillet_interference = |who: &str, mate: &str, t: &ToothGeometry, r_mate: f64| {
             GeometryError::Invalid(format!(
                 "{pair}: the {mate} tip reaches r = {:.4} mm on the {who}, below the start of its involute (r = {:.4} mm): \
@@ -806,26 +824,43 @@ impl MeshGeometry {
             s_a_tip
         } else if pinion.undercut {
             s_start_p
-        } else {
+        } else if s_start_p > 0.0 {
             return Err(fillet_interference(
                 "pinion",
                 "gear",
                 &pinion,
                 r_on(&pinion, s_a_tip),
             ));
+        } else {
+            s_a_tip
         };
+        if !(s_a > 0.0) {
+            return Err(GeometryError::Invalid(format!(
+                "{pair}: the gear tip reaches below the pinion base circle (s_A = {:.4} mm ≤ 0): interference",
+                s_a * 1e3
+            )));
+        }
         let s_b = if s_b_tip <= s_start_g {
             s_b_tip
         } else if gear.undercut {
             s_start_g
-        } else {
+        } else if s_start_g < l_fi {
             return Err(fillet_interference(
                 "gear",
                 "pinion",
                 &gear,
                 r_on(&gear, l_fi - s_b_tip),
             ));
+        } else {
+            s_b_tip
         };
+        if !(s_b < l_fi) {
+            return Err(GeometryError::Invalid(format!(
+                "{pair}: the pinion tip reaches below the gear base circle (s_B = {:.4} mm ≥ L_FI = {:.4} mm): interference",
+                s_b * 1e3,
+                l_fi * 1e3
+            )));
+        }
         let ratio = (s_b - s_a) / base_pitch;
         if ratio >= 2.0 {
             return Err(GeometryError::Invalid(format!(
@@ -1294,22 +1329,7 @@ pub(crate) mod tests {
                 -signed
             );
             // Simple polygon: no two non-adjacent edges cross.
-            let pts = &t.outline(60).unwrap().points;
-            let m = pts.len() - 1;
-            let orient = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
-                (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-            };
-            for i in 0..m {
-                for j in (i + 2)..m {
-                    if i == 0 && j == m - 1 {
-                        continue;
-                    }
-                    let (a, b, c, d) = (pts[i], pts[i + 1], pts[j], pts[j + 1]);
-                    let crosses = orient(a, b, c) * orient(a, b, d) < 0.0
-                        && orient(c, d, a) * orient(c, d, b) < 0.0;
-                    assert!(!crosses, "{teeth}: edges {i} and {j} cross");
-                }
-            }
+            assert!(simple_polygon(&t.outline(60).unwrap().points), "{teeth}");
         }
     }
 
@@ -1332,6 +1352,28 @@ pub(crate) mod tests {
     ) -> Result<ToothGeometry, GeometryError> {
         let p = pair_with(teeth, shift, fillet);
         ToothGeometry::new(&p, &p.pinion, RootAngle::Geometric, "pinion")
+    }
+
+    /// True when no two non-adjacent edges of the closed polyline `pts` (first = last) cross.
+    fn simple_polygon(pts: &[[f64; 2]]) -> bool {
+        let m = pts.len() - 1;
+        let orient = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
+            (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        };
+        for i in 0..m {
+            for j in (i + 2)..m {
+                if i == 0 && j == m - 1 {
+                    continue;
+                }
+                let (a, b, c, d) = (pts[i], pts[i + 1], pts[j], pts[j + 1]);
+                if orient(a, b, c) * orient(a, b, d) < 0.0
+                    && orient(c, d, a) * orient(c, d, b) < 0.0
+                {
+                    return false;
+                }
+            }
+        }
+        true
     }
 
     /// Unit direction of a finite-difference chord.
@@ -1433,6 +1475,9 @@ pub(crate) mod tests {
                             );
                         }
                     }
+                    // the drawing outline is a simple polygon (no two edges cross)
+                    let pts = t.outline(30).unwrap().points;
+                    assert!(simple_polygon(&pts), "{what}: outline crosses itself");
                     // every point of the flank stays on the loaded side, within the wedge of
                     // half a pitch, between the root and tip circles
                     for q in prof.polyline(50) {
@@ -1482,6 +1527,24 @@ pub(crate) mod tests {
             let t = ToothGeometry::new(&p, &p.pinion, RootAngle::Geometric, "pinion").unwrap();
             assert_eq!(t.profile().unwrap().segments.len() == 3, radial);
             assert!((t.involute_start_radius() - rb).abs() < 1e-3 * rho_star);
+        }
+    }
+
+    #[test]
+    fn the_radial_flank_limit_is_z_34_36_37_at_m_2_2_5_3_2() {
+        // ρ_f = 0.4 mm, 20° full depth (docs/model.md §0.2).
+        let a0 = 20f64.to_radians();
+        for (m, want) in [(2e-3, 34), (2.5e-3, 36), (3.2e-3, 37)] {
+            let z = max_teeth_with_radial_flank(m, a0, 1.25, 0.0, 0.4e-3).unwrap();
+            assert_eq!(z, want, "m = {m}");
+            let mut p = pair_with(z, 0.0, RootFillet::Circular);
+            p.module = m;
+            let t = |p: &PairParams| {
+                ToothGeometry::new(p, &p.pinion, RootAngle::Geometric, "pinion").unwrap()
+            };
+            assert_eq!(t(&p).profile().unwrap().segments.len(), 3);
+            p.pinion.teeth = z + 1;
+            assert_eq!(t(&p).profile().unwrap().segments.len(), 2);
         }
     }
 

@@ -1,6 +1,6 @@
 //! ISO 6336-1:2006 method B tooth stiffness of a spur pair: the single stiffness c′ and the mesh
-//! stiffness c_γα (docs/model.md §2.9), a standard's estimate to set beside the potential-energy
-//! model. Pure functions; stiffnesses per face width in SI (N/m², i.e. N/m per m of face width),
+//! stiffness c_γα, a standard's estimate to set beside the potential-energy model (paper eq. (3),
+//! docs/model.md §2.5). Pure functions; stiffnesses per face width in SI (N/m², i.e. N/m per m of face width),
 //! 1 N/(mm·µm) = 10⁹ N/m² (see `units::n_per_mm_um`).
 //!
 //! q′ = C1 + C2/z_n1 + C3/z_n2 + C4 x1 + C5 x1/z_n1 + C6 x2 + C7 x2/z_n2 + C8 x1² + C9 x2² (mm·µm/N),

@@ -1320,6 +1320,7 @@ fn angle_ratio_to_roll(r: f64, eps_start: f64, eps_tip: f64, ar: AngleRatio) -> 
 mod tests {
     use super::*;
     use crate::geometry::tests::paper_pair;
+    use crate::params::RootFillet;
 
     const PL: f64 = 3.8e-3;
 
@@ -1944,5 +1945,164 @@ mod tests {
         });
         let k = b.pair_stiffness(q(90.0), b.mesh().s_p).unwrap();
         assert!(k.is_finite() && k > 0.0);
+    }
+
+    fn model_of(p: &PairParams) -> StiffnessModel {
+        StiffnessModel::new(p, &crack_params(), &options()).unwrap()
+    }
+
+    fn pair_of(z1: u32, z2: u32) -> PairParams {
+        let mut p = paper_pair();
+        p.pinion.teeth = z1;
+        p.gear.teeth = z2;
+        p
+    }
+
+    #[test]
+    fn mean_stiffness_is_smooth_in_z_across_the_former_limit() {
+        // Up to Z = 34 the circular fillet ends on a radial flank below the base circle; from
+        // Z = 35 it meets the involute (m = 2 mm, ρ_f = 0.4 mm). K_T mean must not jump there:
+        // its steps in Z vary smoothly (second differences small against the steps), for the
+        // gear's and for the pinion's tooth count.
+        for pinion_varies in [false, true] {
+            let means: Vec<f64> = (31..=38)
+                .map(|z| {
+                    let p = if pinion_varies {
+                        pair_of(z, 45)
+                    } else {
+                        pair_of(25, z)
+                    };
+                    tvms_stats(&model_of(&p), 0.0).2
+                })
+                .collect();
+            let steps: Vec<f64> = means.windows(2).map(|w| w[1] - w[0]).collect();
+            for w in steps.windows(2) {
+                assert!(w[0] > 0.0 && w[1] > 0.0, "{means:?}");
+                assert!(
+                    (w[1] - w[0]).abs() < 0.15 * w[0].abs(),
+                    "pinion varies {pinion_varies}: steps {steps:?}"
+                );
+            }
+        }
+        let p34 = model_of(&pair_of(25, 34));
+        let p35 = model_of(&pair_of(25, 35));
+        assert_eq!(p34.mesh().gear.profile().unwrap().segments.len(), 3);
+        assert_eq!(p35.mesh().gear.profile().unwrap().segments.len(), 2);
+    }
+
+    #[test]
+    fn other_profiles_are_integrated_to_the_same_accuracy() {
+        // the trochoid fillet, the fillet straight onto the involute (Z = 35, 80), undercut (Z 14)
+        let mut cases: Vec<(PairParams, f64)> = Vec::new();
+        for fillet in [RootFillet::Circular, RootFillet::RackGenerated] {
+            let mut p = pair_of(35, 80);
+            p.root_fillet = fillet;
+            cases.push((p, 0.0));
+        }
+        let mut p = pair_of(25, 30);
+        p.root_fillet = RootFillet::RackGenerated;
+        cases.push((p.clone(), q(30.0)));
+        p.pinion.teeth = 14;
+        p.pinion.backup_ratio = 1.0;
+        cases.push((p, q(20.0)));
+        for (p, crack) in cases {
+            let m = model_of(&p);
+            for which in [Gear::Pinion, Gear::Gear] {
+                let tooth = m
+                    .tooth(which, if which == Gear::Pinion { crack } else { 0.0 })
+                    .unwrap();
+                let fine =
+                    SectionTable::build(&tooth.base, tooth.section(), [64, 32, 512]).unwrap();
+                let fine = ToothStiffness {
+                    table: Arc::new(fine),
+                    ..tooth.clone()
+                };
+                let g = tooth.geometry();
+                for i in 0..=20 {
+                    let a = g.involute_start_param
+                        + (g.tip_param - g.involute_start_param) * i as f64 / 20.0;
+                    let (c, f) = (tooth.compliances(a).unwrap(), fine.compliances(a).unwrap());
+                    for (got, want) in [
+                        (c.bending, f.bending),
+                        (c.shear, f.shear),
+                        (c.axial, f.axial),
+                    ] {
+                        if want > 0.0 {
+                            assert_rel(
+                                &format!("{:?} Z {} a {a}", p.root_fillet, g.teeth),
+                                got,
+                                want,
+                                1e-9,
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn validity_flags_name_the_foundation_ratio_out_of_the_fit() {
+        assert!(model().validity().warnings().is_empty());
+        let mut p = pair_of(19, 30);
+        p.module = 3.2e-3;
+        let v = model_of(&p).validity();
+        assert!(!v.pinion.h_fi_in_range && v.gear.h_fi_in_range);
+        assert_rel("h_fi", v.pinion.h_fi, 10.0, 1e-12);
+        let w = v.warnings();
+        assert_eq!(w.len(), 1, "{w:?}");
+        assert!(
+            w[0].starts_with("pinion: foundation ratio h_fi = r_f/r_int = 10.000")
+                && w[0].contains("1.4–7"),
+            "{w:?}"
+        );
+        assert!(v.contact_ratio_in_range());
+    }
+
+    #[test]
+    fn cracks_follow_the_profile_or_are_refused() {
+        // Z = 35: the fillet meets the involute; the crack starts on the fillet at polar angle α2
+        let m = model_of(&pair_of(35, 40));
+        let g = &m.mesh().pinion;
+        let path = m.crack_path(q(20.0)).unwrap();
+        let start_r = path.start[0].hypot(path.start[1]);
+        assert!(start_r > g.root_radius && start_r < g.involute_start_radius());
+        let healthy = m.pair_stiffness(0.0, m.mesh().s_p).unwrap();
+        let cracked = m.pair_stiffness(q(20.0), m.mesh().s_p).unwrap();
+        assert!(cracked < healthy);
+        // Z = 200: the fillet never reaches α2, so the paper's crack path has no start on it
+        let mut p = pair_of(200, 200);
+        p.pinion.backup_ratio = 1.0;
+        p.gear.backup_ratio = 1.0;
+        let m = model_of(&p);
+        assert!(m.pair_stiffness(0.0, m.mesh().s_p).is_ok());
+        let e = m
+            .pair_stiffness(q(10.0), m.mesh().s_p)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("can only be modelled healthy"), "{e}");
+    }
+
+    #[test]
+    fn a_shifted_pair_is_modelled_on_its_working_line_of_action() {
+        let mut p = paper_pair();
+        p.pinion.profile_shift = 0.4;
+        p.gear.profile_shift = -0.2;
+        let m = model_of(&p);
+        let mesh = m.mesh();
+        assert!(mesh.working_pressure_angle > p.pressure_angle);
+        // k_pair is finite and positive over the whole contact segment; the healthy TVMS
+        // alternates between one and two pairs like the standard pair's
+        let (kmin, kmax, mean, _) = tvms_stats(&m, 0.0);
+        assert!(kmin > 0.0 && kmin < mean && mean < kmax);
+        // a thicker pinion root (x1 > 0) stiffens the pinion tooth at the same load radius
+        let standard = model();
+        let radius = 25.5e-3;
+        let alpha = |t: &ToothGeometry| ((radius / t.base_radius).powi(2) - 1.0).sqrt() - t.alpha2;
+        let k_shift = m.single_tooth_stiffness(0.0, alpha(&mesh.pinion)).unwrap();
+        let k_std = standard
+            .single_tooth_stiffness(0.0, alpha(&standard.mesh().pinion))
+            .unwrap();
+        assert!(k_shift > 1.05 * k_std, "{k_shift} vs {k_std}");
     }
 }
