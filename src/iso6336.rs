@@ -196,6 +196,55 @@ pub fn rows(iso: &IsoStiffness, ours: &Counterparts) -> Vec<IsoRow> {
     ]
 }
 
+/// ISO 6336-1 method B for a modelled pair and gearcrack's counterparts (healthy):
+/// k_pair(s_P)/L, the contact ratio, and the mean of K_T over a mesh period per face width,
+/// (1/p_b) ∫ k_pair ds / L over [s_A, s_B] (paper eqs. (3)–(4)). gearcrack's gears are solid discs
+/// with a bore (C_R = 1); the basic rack dedendum is h_a* + c*.
+pub fn cross_check(
+    model: &crate::stiffness::StiffnessModel,
+    pair: &crate::params::PairParams,
+) -> Result<(IsoStiffness, Vec<IsoRow>), crate::stiffness::StiffnessError> {
+    let mesh = model.mesh();
+    let dedendum = pair.addendum_coefficient + pair.clearance_coefficient;
+    let gear = |g: &crate::params::GearParams| IsoGear {
+        teeth: g.teeth,
+        profile_shift: g.profile_shift,
+        rack_dedendum_coefficient: dedendum,
+    };
+    let iso = method_b(&IsoPair {
+        module: pair.module,
+        pressure_angle: pair.pressure_angle,
+        pinion: gear(&pair.pinion),
+        gear: gear(&pair.gear),
+        blank: GearBlank::Solid,
+        contact_ratio: mesh.contact_ratio(),
+    });
+    let healthy = model.pair(0.0)?;
+    // Composite Simpson rule on 800 intervals of the contact segment.
+    let n = 800;
+    let (sa, sb) = (mesh.s_a, mesh.s_b);
+    let h = (sb - sa) / n as f64;
+    let mut integral = 0.0;
+    for i in 0..=n {
+        let w = if i == 0 || i == n {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        integral += w * healthy.at(sa + h * i as f64)?;
+    }
+    integral *= h / 3.0;
+    let width = pair.face_width;
+    let ours = Counterparts {
+        pitch_point_pair_stiffness: healthy.at(mesh.s_p)? / width,
+        contact_ratio: mesh.contact_ratio(),
+        mean_mesh_stiffness: integral / mesh.base_pitch / width,
+    };
+    Ok((iso, rows(&iso, &ours)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -315,6 +364,27 @@ mod tests {
         // c′ = 13.1526, c_γα = 13.1526 · 1.525 = 20.0577.
         assert!(close(to_n_per_mm_um(r.theoretical_single), 16.8623, 1e-5));
         assert!(close(to_n_per_mm_um(r.mesh), 20.0577, 1e-5));
+    }
+
+    #[test]
+    fn the_papers_pair_against_gearcrack() {
+        let p = crate::experiment::paper();
+        let model =
+            crate::stiffness::StiffnessModel::new(&p.pair, &p.crack_path, &p.model).unwrap();
+        let (iso, rows) = cross_check(&model, &p.pair).unwrap();
+        assert!(close(to_n_per_mm_um(iso.theoretical_single), 16.1167, 1e-5));
+        // gearcrack: k_pair(s_P) = 2.375e8 N/m, K_T mean 3.443e8 N/m (docs/model.md §2.7), L = 20 mm
+        let single = rows[3].gearcrack.unwrap();
+        assert!(
+            close(to_n_per_mm_um(single), 2.375e8 / 0.02 * 1e-9, 1e-3),
+            "{single}"
+        );
+        let mean = rows[5].gearcrack.unwrap();
+        assert!(
+            close(to_n_per_mm_um(mean), 3.443e8 / 0.02 * 1e-9, 2e-3),
+            "{mean}"
+        );
+        assert!(close(rows[4].gearcrack.unwrap(), 1.63258, 1e-5));
     }
 
     #[test]
