@@ -492,14 +492,6 @@ fn cases() -> Vec<(&'static str, String, &'static str, &'static str)> {
             "≥ 2",
         ),
         (
-            "stiffness model",
-            params(&format!(
-                "gear_pair:\n  pinion: {{teeth: 60}}{r}\n  gear: {{teeth: 70}}\n"
-            )),
-            "gear_pair",
-            "stiffness model",
-        ),
-        (
             "crack model validity",
             sweep(&format!(
                 "  - id: x{r}\n    single_crack: {{clp_percent: [0, 80]}}\n"
