@@ -1,10 +1,62 @@
-//! A real browser renders the report: headless Chromium takes a screenshot of `index.html`, and
-//! the page must not be blank and its figures must have drawn (coloured plot lines).
+//! A real browser renders the report: headless Chromium loads the whole study's `index.html` at
+//! a 1280 px desktop width and a small script measures the page as laid out (no horizontal
+//! scroll, no SVG text cut off by its view box, no legend over a data point, no number wrapped
+//! in its cell) and writes the results into the DOM, which `--dump-dom` reads back. A
+//! screenshot must show a drawn page (ink and the palette's plot colours).
 //! Under CI (`.ci/run` installs Chromium) a missing browser is a failure; elsewhere the test
 //! says so and passes.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
+
+const WIDTH: u32 = 1280;
+
+/// Runs after the page's own script; records its measurements in `<pre id="measure">`.
+const MEASURE: &str = r#"<script>
+(function () {
+  var r = { scrollWidth: document.documentElement.scrollWidth, innerWidth: window.innerWidth,
+            figures: 0, texts: 0, legends: 0, points: 0, numbers: 0,
+            clipped: [], covered: [], wrapped: [] };
+  function inside(p, b) { return p.x > b.left && p.x < b.right && p.y > b.top && p.y < b.bottom; }
+  document.querySelectorAll('svg.fig').forEach(function (svg, i) {
+    r.figures++;
+    var fig = svg.closest('figure'), id = fig ? fig.id : 'svg ' + i;
+    var box = svg.getBoundingClientRect();
+    svg.querySelectorAll('text').forEach(function (t) {
+      if (!t.textContent.trim()) return;
+      r.texts++;
+      var b = t.getBoundingClientRect();
+      if (b.left < box.left - 0.5 || b.right > box.right + 0.5 ||
+          b.top < box.top - 0.5 || b.bottom > box.bottom + 0.5)
+        r.clipped.push(id + ': "' + t.textContent + '"');
+    });
+    var legend = svg.querySelector('g.legend');
+    if (!legend) return;
+    r.legends++;
+    var L = legend.getBoundingClientRect();
+    svg.querySelectorAll('svg.data polyline, svg.data circle, g.notes circle').forEach(function (el) {
+      var m = el.getScreenCTM(), pts = [];
+      if (el.points) for (var k = 0; k < el.points.numberOfItems; k++) pts.push(el.points.getItem(k));
+      else pts.push(new DOMPoint(el.cx.baseVal.value, el.cy.baseVal.value));
+      pts.forEach(function (p) {
+        r.points++;
+        var q = new DOMPoint(p.x, p.y).matrixTransform(m);
+        if (inside(q, L)) r.covered.push(id + ' at (' + q.x.toFixed(0) + ', ' + q.y.toFixed(0) + ')');
+      });
+    });
+  });
+  document.querySelectorAll('td.num').forEach(function (td) {
+    r.numbers++;
+    var range = document.createRange();
+    range.selectNodeContents(td);
+    if (range.getClientRects().length > 1) r.wrapped.push(td.textContent);
+  });
+  var pre = document.createElement('pre');
+  pre.id = 'measure';
+  pre.textContent = JSON.stringify(r);
+  document.body.appendChild(pre);
+})();
+</script>"#;
 
 fn chromium() -> Option<PathBuf> {
     ["chromium", "chromium-browser", "google-chrome"]
@@ -17,7 +69,7 @@ fn chromium() -> Option<PathBuf> {
         })
 }
 
-fn headless(browser: &PathBuf, profile: &std::path::Path) -> Command {
+fn headless(browser: &PathBuf, profile: &Path) -> Command {
     let mut c = Command::new(browser);
     c.args([
         "--headless",
@@ -27,13 +79,37 @@ fn headless(browser: &PathBuf, profile: &std::path::Path) -> Command {
         "--disable-component-update",
         "--disable-sync",
         "--no-first-run",
+        "--hide-scrollbars",
     ])
     .arg(format!("--user-data-dir={}", profile.display()));
     c
 }
 
+/// The text of the first `<pre id="measure">` in the dumped DOM, unescaped.
+fn measurements(dom: &str) -> serde_json::Value {
+    let start = dom
+        .find("<pre id=\"measure\">")
+        .expect("the measuring script ran")
+        + "<pre id=\"measure\">".len();
+    let end = start + dom[start..].find("</pre>").unwrap();
+    let text = dom[start..end]
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&amp;", "&");
+    serde_json::from_str(&text).unwrap()
+}
+
+fn list(v: &serde_json::Value, key: &str) -> Vec<String> {
+    v[key]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s.as_str().unwrap().to_string())
+        .collect()
+}
+
 #[test]
-fn chromium_renders_the_page_and_its_figures() {
+fn chromium_lays_out_the_whole_report_at_desktop_width() {
     let Some(browser) = chromium() else {
         assert!(
             !gearcrack::ci::is_ci(),
@@ -44,34 +120,78 @@ fn chromium_renders_the_page_and_its_figures() {
     };
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("report");
-    let fixture = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/small.yaml");
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let o = Command::new(env!("CARGO_BIN_EXE_gearcrack"))
-        .arg("run")
-        .arg(&fixture)
+        .arg("report")
+        .arg("--experiments")
+        .arg(root.join("experiments"))
         .arg("--out")
         .arg(&out)
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let page = format!("file://{}", out.join("index.html").display());
+    let index = out.join("index.html");
+    let html = std::fs::read_to_string(&index).unwrap();
+    assert!(
+        html.len() <= 1_200_000,
+        "index.html is {} bytes, more than 1.2 MB",
+        html.len()
+    );
 
-    // the DOM as the browser parsed it: every inline figure is an SVG element with its paths
+    // the page as the browser lays it out, measured by a script added after the page's own
+    let measured = dir.path().join("measured.html");
+    std::fs::write(
+        &measured,
+        html.replace("</body>", &format!("{MEASURE}</body>")),
+    )
+    .unwrap();
     let o = headless(&browser, &dir.path().join("p1"))
+        .arg(format!("--window-size={WIDTH},900"))
         .arg("--dump-dom")
-        .arg(&page)
+        .arg(format!("file://{}", measured.display()))
         .output()
         .unwrap();
-    let dom = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert_eq!(dom.matches("<svg").count(), 3, "three inline figures");
-    assert!(dom.contains("<polyline") || dom.contains("<path"));
+    let dom = String::from_utf8_lossy(&o.stdout);
+    let m = measurements(&dom);
+    let n = |k: &str| m[k].as_f64().unwrap();
+    assert_eq!(n("innerWidth"), WIDTH as f64, "window width: {m}");
+    assert!(
+        n("scrollWidth") <= n("innerWidth"),
+        "horizontal scroll at {WIDTH} px: the page is {} px wide",
+        n("scrollWidth")
+    );
+    assert!(n("figures") >= 40.0, "inline figures measured: {m}");
+    assert!(n("texts") > 1000.0 && n("numbers") > 500.0, "{m}");
+    assert!(n("legends") > 10.0 && n("points") > 10_000.0, "{m}");
+    let clipped = list(&m, "clipped");
+    assert!(
+        clipped.is_empty(),
+        "{} SVG texts cut off by their view box: {:?}",
+        clipped.len(),
+        &clipped[..clipped.len().min(12)]
+    );
+    let covered = list(&m, "covered");
+    assert!(
+        covered.is_empty(),
+        "{} data points under a legend: {:?}",
+        covered.len(),
+        &covered[..covered.len().min(12)]
+    );
+    let wrapped = list(&m, "wrapped");
+    assert!(
+        wrapped.is_empty(),
+        "{} numbers wrapped in their cells: {:?}",
+        wrapped.len(),
+        &wrapped[..wrapped.len().min(12)]
+    );
 
-    // a screenshot tall enough for the first figures
+    // a screenshot of the top of the page: not blank, and the first figures drawn in colour
     let png = dir.path().join("page.png");
     let o = headless(&browser, &dir.path().join("p2"))
-        .arg("--window-size=1200,2400")
+        .arg(format!("--window-size={WIDTH},2400"))
         .arg(format!("--screenshot={}", png.display()))
-        .arg(&page)
+        .arg(format!("file://{}", index.display()))
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));

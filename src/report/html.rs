@@ -1,13 +1,23 @@
 //! The HTML page: view structs that hold only formatted strings, rendered by minijinja from
 //! `templates/index.html` (compiled in). The template formats nothing and escapes all text.
+//!
+//! Arrangement is decided here, never numbers: a table whose id extends a figure's id is
+//! printed under that figure ("values behind Figure 3.7"); a table identical to one printed
+//! earlier becomes a link to it; parameters and assumptions shared by every experiment go to
+//! one appendix and each section lists only what it changes.
 
 use crate::format;
 use crate::paths;
-use crate::results::{Cell, ExperimentResult, FlagLevel, StudyResults, Verdict};
+use crate::results::{Cell, Claim, ExperimentResult, FlagLevel, StudyResults, Table, Verdict};
 use minijinja::{Environment, Value};
 use serde::Serialize;
+use std::collections::BTreeMap;
 
 const TEMPLATE: &str = include_str!("../../templates/index.html");
+
+/// The paper, as the page cites it.
+const CITATION: &str = "A. S. Mohamed, S. Sassi, M. R. Paurobally, “Model-Based Analysis of Spur Gears’ Dynamic Behavior in the Presence of Multiple Cracks”, Shock and Vibration 2018, Article 1913289, CC BY 4.0";
+const DOI: &str = "10.1155/2018/1913289";
 
 /// What the footer states about the run.
 #[derive(Debug, Clone)]
@@ -20,11 +30,37 @@ pub struct RunMeta {
 #[derive(Serialize)]
 struct PageView {
     title: String,
-    subtitle: String,
+    citation: String,
+    doi: String,
+    doi_href: String,
     intro: Vec<String>,
     score: String,
+    nav: Vec<NavSection>,
+    paper_map: Vec<MapRow>,
     experiments: Vec<ExperimentView>,
+    shared_parameters: Vec<RowView>,
+    shared_assumptions: Vec<RowView>,
     footer: String,
+}
+
+#[derive(Serialize)]
+struct NavSection {
+    anchor: String,
+    label: String,
+    items: Vec<NavItem>,
+}
+
+#[derive(Serialize)]
+struct NavItem {
+    anchor: String,
+    label: String,
+}
+
+/// One paper figure or table and where the report shows it.
+#[derive(Serialize)]
+struct MapRow {
+    paper: String,
+    links: Vec<NavItem>,
 }
 
 #[derive(Serialize)]
@@ -34,7 +70,6 @@ struct ExperimentView {
     title: String,
     description: Vec<String>,
     source: String,
-    counts: String,
     score: String,
     flags: Vec<FlagView>,
     figures: Vec<FigureView>,
@@ -60,6 +95,9 @@ struct FigureView {
     svg_href: String,
     csv_href: String,
     notes: Vec<String>,
+    x_label: String,
+    y_label: String,
+    tables: Vec<TableView>,
 }
 
 #[derive(Serialize)]
@@ -77,18 +115,21 @@ struct TableView {
     columns: Vec<String>,
     rows: Vec<Vec<CellView>>,
     notes: Vec<String>,
+    /// Set when the same table is printed earlier: its label and anchor.
+    same_as: Option<NavItem>,
 }
 
 #[derive(Serialize)]
 struct ClaimView {
     statement: String,
     paper_figure: Option<String>,
+    figure_href: Option<String>,
     paper_value: String,
     observed: String,
     verdict: &'static str,
 }
 
-#[derive(Serialize)]
+#[derive(Serialize, Clone, PartialEq)]
 struct RowView {
     field: String,
     value: String,
@@ -96,7 +137,7 @@ struct RowView {
     meaning: String,
 }
 
-fn score(claims: &[crate::results::Claim]) -> String {
+fn score(claims: &[Claim]) -> String {
     let agree = claims
         .iter()
         .filter(|c| c.verdict == Verdict::Agrees)
@@ -116,14 +157,171 @@ fn paper_ref(kind: &str, v: &Option<String>) -> Option<String> {
     v.as_ref().map(|n| format!("{kind} {n}"))
 }
 
-fn experiment_view(n: usize, e: &ExperimentResult, svgs: &[String]) -> ExperimentView {
-    let figures = e
+/// The part of a title a listing shows: before the details in parentheses or after a dash.
+fn short(title: &str) -> String {
+    let t = title.split(" — ").next().unwrap_or(title);
+    let t = match t.find(" (") {
+        Some(i) if i > 12 => &t[..i],
+        _ => t,
+    };
+    t.trim_end_matches([':', ',', ' ']).to_string()
+}
+
+fn figure_anchor(e: &ExperimentResult, id: &str) -> String {
+    format!("fig-{}--{id}", e.id)
+}
+
+fn table_anchor(e: &ExperimentResult, id: &str) -> String {
+    format!("tab-{}--{id}", e.id)
+}
+
+/// The figure a table belongs to: the figure whose id the table's id equals or extends
+/// (`fig23-trend-values` → `fig23-trend`), the longest such id.
+fn owner_figure(e: &ExperimentResult, table_id: &str) -> Option<usize> {
+    e.figures
+        .iter()
+        .enumerate()
+        .filter(|(_, f)| {
+            table_id == f.id
+                || table_id
+                    .strip_prefix(f.id.as_str())
+                    .is_some_and(|rest| rest.starts_with('-'))
+        })
+        .max_by_key(|(_, f)| f.id.len())
+        .map(|(k, _)| k)
+}
+
+/// Identity of a table's content, for printing a repeated table only once.
+fn table_key(t: &Table) -> String {
+    format!("{:?}|{:?}", t.columns, t.rows)
+}
+
+fn cells(t: &Table) -> Vec<Vec<CellView>> {
+    t.rows
+        .iter()
+        .map(|r| {
+            r.iter()
+                .map(|c| match c {
+                    Cell::Number(v) => CellView {
+                        text: format::num(*v),
+                        class: "num",
+                    },
+                    Cell::Text(s) => CellView {
+                        text: s.clone(),
+                        class: "text",
+                    },
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Tables already printed on the page, by content: their label and anchor.
+type Printed = BTreeMap<String, NavItem>;
+
+fn table_view(
+    e: &ExperimentResult,
+    t: &Table,
+    label: String,
+    owner: Option<&str>,
+    printed: &mut Printed,
+) -> TableView {
+    let anchor = table_anchor(e, &t.id);
+    let key = table_key(t);
+    let same_as = printed.get(&key).map(|n| NavItem {
+        anchor: n.anchor.clone(),
+        label: n.label.clone(),
+    });
+    if same_as.is_none() {
+        printed.insert(
+            key,
+            NavItem {
+                anchor: anchor.clone(),
+                label: label.clone(),
+            },
+        );
+    }
+    let title = match (owner, t.title.strip_prefix("Values behind the figure")) {
+        (Some(fig), Some(rest)) => {
+            let rest = rest.trim_start_matches([':', ' ']);
+            if rest.is_empty() {
+                format!("Values behind {fig}")
+            } else {
+                format!("Values behind {fig}: {rest}")
+            }
+        }
+        _ => t.title.clone(),
+    };
+    TableView {
+        anchor,
+        label,
+        title,
+        paper: paper_ref("Table", &t.paper_table),
+        columns: t.columns.clone(),
+        rows: if same_as.is_some() {
+            Vec::new()
+        } else {
+            cells(t)
+        },
+        notes: if same_as.is_some() {
+            Vec::new()
+        } else {
+            t.notes.clone()
+        },
+        same_as,
+    }
+}
+
+fn rows_of_parameters(e: &ExperimentResult) -> Vec<RowView> {
+    e.parameters
+        .iter()
+        .map(|p| RowView {
+            field: p.field.clone(),
+            value: p.value.clone(),
+            origin: p.origin.clone(),
+            meaning: String::new(),
+        })
+        .collect()
+}
+
+fn rows_of_assumptions(e: &ExperimentResult) -> Vec<RowView> {
+    e.assumptions
+        .iter()
+        .map(|a| RowView {
+            field: a.field.clone(),
+            value: a.value.clone(),
+            origin: String::new(),
+            meaning: a.meaning.clone(),
+        })
+        .collect()
+}
+
+/// The rows every list holds (in the first list's order).
+fn common(lists: &[Vec<RowView>]) -> Vec<RowView> {
+    match lists.split_first() {
+        Some((first, rest)) => first
+            .iter()
+            .filter(|r| rest.iter().all(|l| l.contains(r)))
+            .cloned()
+            .collect(),
+        None => Vec::new(),
+    }
+}
+
+fn experiment_view(
+    n: usize,
+    e: &ExperimentResult,
+    svgs: &[String],
+    shared: (&[RowView], &[RowView]),
+    printed: &mut Printed,
+) -> ExperimentView {
+    let mut figures: Vec<FigureView> = e
         .figures
         .iter()
         .zip(svgs)
         .enumerate()
         .map(|(k, (f, svg))| FigureView {
-            anchor: format!("{}--{}", e.id, f.id),
+            anchor: figure_anchor(e, &f.id),
             label: format!("Figure {n}.{}", k + 1),
             title: f.title.clone(),
             paper: paper_ref("Fig.", &f.paper_figure),
@@ -131,39 +329,31 @@ fn experiment_view(n: usize, e: &ExperimentResult, svgs: &[String]) -> Experimen
             svg_href: paths::href(&paths::figure_svg(&e.id, &f.id)),
             csv_href: paths::href(&paths::figure_csv(&e.id, &f.id)),
             notes: f.notes.clone(),
+            x_label: f.x_label.clone(),
+            y_label: f.y_label.clone(),
+            tables: Vec::new(),
         })
         .collect();
-    let tables = e
-        .tables
-        .iter()
-        .enumerate()
-        .map(|(k, t)| TableView {
-            anchor: format!("{}--{}", e.id, t.id),
-            label: format!("Table {n}.{}", k + 1),
-            title: t.title.clone(),
-            paper: paper_ref("Table", &t.paper_table),
-            columns: t.columns.clone(),
-            rows: t
-                .rows
-                .iter()
-                .map(|r| {
-                    r.iter()
-                        .map(|c| match c {
-                            Cell::Number(v) => CellView {
-                                text: format::num(*v),
-                                class: "num",
-                            },
-                            Cell::Text(s) => CellView {
-                                text: s.clone(),
-                                class: "text",
-                            },
-                        })
-                        .collect()
-                })
-                .collect(),
-            notes: t.notes.clone(),
-        })
-        .collect();
+    let mut tables = Vec::new();
+    for (k, t) in e.tables.iter().enumerate() {
+        let label = format!("Table {n}.{}", k + 1);
+        match owner_figure(e, &t.id) {
+            Some(fi) => {
+                let fig_label = figures[fi].label.clone();
+                let view = table_view(e, t, label, Some(&fig_label), printed);
+                figures[fi].tables.push(view);
+            }
+            None => tables.push(table_view(e, t, label, None, printed)),
+        }
+    }
+    let figure_href = |paper: &Option<String>| -> Option<String> {
+        let p = paper.as_ref()?;
+        e.figures
+            .iter()
+            .find(|f| f.paper_figure.as_ref() == Some(p))
+            .map(|f| format!("#{}", figure_anchor(e, &f.id)))
+    };
+    let (shared_params, shared_assumptions) = shared;
     ExperimentView {
         number: n,
         anchor: e.id.clone(),
@@ -175,12 +365,6 @@ fn experiment_view(n: usize, e: &ExperimentResult, svgs: &[String]) -> Experimen
             .filter(|p| !p.is_empty())
             .collect(),
         source: e.source.clone(),
-        counts: format!(
-            "{} figures, {} tables, {}",
-            e.figures.len(),
-            e.tables.len(),
-            score(&e.claims)
-        ),
         score: score(&e.claims),
         flags: e
             .flags
@@ -198,38 +382,112 @@ fn experiment_view(n: usize, e: &ExperimentResult, svgs: &[String]) -> Experimen
         claims: e
             .claims
             .iter()
-            .map(|c| ClaimView {
-                statement: c.statement.clone(),
-                paper_figure: c.paper_figure.clone(),
-                paper_value: c.paper_value.clone(),
-                observed: c.observed.clone(),
-                verdict: match c.verdict {
-                    Verdict::Agrees => "agrees",
-                    Verdict::Differs => "differs",
-                },
+            .map(|c| {
+                let tag = c.paper_figure.as_ref().map(|p| format!("(Fig. {p})"));
+                ClaimView {
+                    // the statement names its figure already in most claims
+                    paper_figure: tag
+                        .filter(|t| !c.statement.contains(t.as_str()))
+                        .and(c.paper_figure.clone()),
+                    statement: c.statement.clone(),
+                    figure_href: figure_href(&c.paper_figure),
+                    paper_value: c.paper_value.clone(),
+                    observed: c.observed.clone(),
+                    verdict: match c.verdict {
+                        Verdict::Agrees => "agrees",
+                        Verdict::Differs => "differs",
+                    },
+                }
             })
             .collect(),
-        assumptions: e
-            .assumptions
-            .iter()
-            .map(|a| RowView {
-                field: a.field.clone(),
-                value: a.value.clone(),
-                origin: String::new(),
-                meaning: a.meaning.clone(),
-            })
+        assumptions: rows_of_assumptions(e)
+            .into_iter()
+            .filter(|r| !shared_assumptions.contains(r))
             .collect(),
-        parameters: e
-            .parameters
-            .iter()
-            .map(|p| RowView {
-                field: p.field.clone(),
-                value: p.value.clone(),
-                origin: p.origin.clone(),
-                meaning: String::new(),
-            })
+        parameters: rows_of_parameters(e)
+            .into_iter()
+            .filter(|r| !shared_params.contains(r))
             .collect(),
     }
+}
+
+/// Orders paper references numerically: "3" < "11" < "22a" < "22b".
+fn paper_order(p: &str) -> (u32, String) {
+    let digits: String = p.chars().take_while(|c| c.is_ascii_digit()).collect();
+    (
+        digits.parse().unwrap_or(u32::MAX),
+        p[digits.len()..].to_string(),
+    )
+}
+
+fn nav_and_map(views: &[ExperimentView]) -> (Vec<NavSection>, Vec<MapRow>) {
+    // (figures before tables, paper order) → (paper reference, report figures and tables)
+    type Key = (u8, (u32, String));
+    let mut map: BTreeMap<Key, (String, Vec<NavItem>)> = BTreeMap::new();
+    let mut nav = Vec::new();
+    for e in views {
+        let mut items = Vec::new();
+        for f in &e.figures {
+            let number = f.label.trim_start_matches("Figure ");
+            items.push(NavItem {
+                anchor: f.anchor.clone(),
+                label: format!("{number} {}", short(&f.title)),
+            });
+            if let Some(p) = &f.paper {
+                let n = p.trim_start_matches("Fig. ").to_string();
+                map.entry((0, paper_order(&n)))
+                    .or_insert_with(|| (p.clone(), Vec::new()))
+                    .1
+                    .push(NavItem {
+                        anchor: f.anchor.clone(),
+                        label: f.label.clone(),
+                    });
+            }
+        }
+        for t in e
+            .tables
+            .iter()
+            .chain(e.figures.iter().flat_map(|f| f.tables.iter()))
+        {
+            if let Some(p) = &t.paper {
+                let n = p.trim_start_matches("Table ").to_string();
+                let anchor = t
+                    .same_as
+                    .as_ref()
+                    .map_or(t.anchor.clone(), |s| s.anchor.clone());
+                let label = t
+                    .same_as
+                    .as_ref()
+                    .map_or(t.label.clone(), |s| s.label.clone());
+                let links = &mut map
+                    .entry((1, paper_order(&n)))
+                    .or_insert_with(|| (p.clone(), Vec::new()))
+                    .1;
+                if !links.iter().any(|l| l.anchor == anchor) {
+                    links.push(NavItem { anchor, label });
+                }
+            }
+        }
+        for t in &e.tables {
+            if t.same_as.is_none() {
+                let number = t.label.trim_start_matches("Table ");
+                items.push(NavItem {
+                    anchor: t.anchor.clone(),
+                    label: format!("T{number} {}", short(&t.title)),
+                });
+            }
+        }
+        nav.push(NavSection {
+            anchor: e.anchor.clone(),
+            label: format!("{}. {}", e.number, short(&e.title)),
+            items,
+        });
+    }
+    let map = map
+        .into_values()
+        .map(|(paper, links)| MapRow { paper, links })
+        .collect();
+    (nav, map)
 }
 
 /// Renders the page; `svgs[i][k]` is the SVG of figure k of experiment i.
@@ -243,21 +501,51 @@ pub fn render(
         .iter()
         .flat_map(|e| e.claims.iter().cloned())
         .collect();
+    let params: Vec<Vec<RowView>> = results.experiments.iter().map(rows_of_parameters).collect();
+    let assumptions: Vec<Vec<RowView>> = results
+        .experiments
+        .iter()
+        .map(rows_of_assumptions)
+        .collect();
+    // with one experiment there is nothing to share: its section lists everything
+    let (shared_parameters, shared_assumptions) = if results.experiments.len() > 1 {
+        (common(&params), common(&assumptions))
+    } else {
+        (Vec::new(), Vec::new())
+    };
+    let mut printed = Printed::new();
+    let experiments: Vec<ExperimentView> = results
+        .experiments
+        .iter()
+        .zip(svgs)
+        .enumerate()
+        .map(|(i, (e, s))| {
+            experiment_view(
+                i + 1,
+                e,
+                s,
+                (&shared_parameters, &shared_assumptions),
+                &mut printed,
+            )
+        })
+        .collect();
+    let (nav, paper_map) = nav_and_map(&experiments);
     let page = PageView {
         title: "gearcrack: spur gears with multiple tooth cracks, reproduced".into(),
-        subtitle: "A reproduction of A. S. Mohamed, S. Sassi, M. R. Paurobally, “Model-Based Analysis of Spur Gears’ Dynamic Behavior in the Presence of Multiple Cracks”, Shock and Vibration 2018, Article 1913289 (doi:10.1155/2018/1913289, CC BY 4.0).".into(),
+        citation: CITATION.into(),
+        doi: DOI.into(),
+        doi_href: format!("https://doi.org/{DOI}"),
         intro: vec![
             "Every number on this page is computed from the experiment files in experiments/: involute geometry and contact analysis → potential-energy mesh stiffness of cracked teeth (replacing the paper's SolidWorks study) → six-DOF dynamics with tooth friction, RK4 at the sample rate → noise, residual, indicators and spectra.".into(),
-            "Figures state the paper figure they correspond to. The scorecards compare our values with what the paper prints or claims; a claim that does not reproduce is shown as differing, with our numbers. Modelling choices the paper leaves open are listed under each experiment.".into(),
+            "Figures state the paper figure they correspond to. The scorecards compare our values with what the paper prints or claims; a claim that does not reproduce is shown as differing, with our numbers. Modelling choices the paper leaves open are listed in the appendix and, where a section changes them, in that section.".into(),
+            "Time signals and spectra: hover for the values under the pointer, drag across a plot to zoom in, double-click to zoom out.".into(),
         ],
         score: score(&all_claims),
-        experiments: results
-            .experiments
-            .iter()
-            .zip(svgs)
-            .enumerate()
-            .map(|(i, (e, s))| experiment_view(i + 1, e, s))
-            .collect(),
+        nav,
+        paper_map,
+        experiments,
+        shared_parameters,
+        shared_assumptions,
         footer: format!(
             "gearcrack {}{} — run time {} s. Noise comes from seeded ChaCha generators; the seeds are in the parameter tables.",
             meta.version,
@@ -274,4 +562,28 @@ pub fn render(
     let tmpl = env.get_template("index.html").map_err(|e| e.to_string())?;
     tmpl.render(minijinja::context! { page => Value::from(minijinja::value::Serde(&page)) })
         .map_err(|e| e.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_references_sort_by_number_then_letter() {
+        let mut v = vec!["22b", "3", "22a", "11", "5"];
+        v.sort_by_key(|p| paper_order(p));
+        assert_eq!(v, ["3", "5", "11", "22a", "22b"]);
+    }
+
+    #[test]
+    fn listings_show_the_short_part_of_a_title() {
+        assert_eq!(
+            short("Residual signal — Single crack on tooth #1, CLP 45 %"),
+            "Residual signal"
+        );
+        assert_eq!(
+            short("Contact analysis: contact points and the tooth profile (paper §2, Figs. 3–7)"),
+            "Contact analysis: contact points and the tooth profile"
+        );
+    }
 }
