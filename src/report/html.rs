@@ -429,9 +429,14 @@ fn nav_and_map(views: &[ExperimentView]) -> (Vec<NavSection>, Vec<MapRow>) {
         let mut items = Vec::new();
         for f in &e.figures {
             let number = f.label.trim_start_matches("Figure ");
+            let paper = f
+                .paper
+                .as_ref()
+                .map(|p| format!(" ({})", p.trim_start_matches("Fig. ")))
+                .unwrap_or_default();
             items.push(NavItem {
                 anchor: f.anchor.clone(),
-                label: format!("{number} {}", short(&f.title)),
+                label: format!("{number} {}{paper}", short(&f.title)),
             });
             if let Some(p) = &f.paper {
                 let n = p.trim_start_matches("Fig. ").to_string();

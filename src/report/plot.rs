@@ -166,6 +166,8 @@ struct Frame {
     /// Data ranges drawn (x; y in data units).
     x: [f64; 2],
     y_axis: [f64; 2],
+    /// The y axis is logarithmic: `y_axis` holds decimal logarithms.
+    log_y: bool,
     /// Pixel box of the plot area: left, top, right, bottom.
     plot: [i32; 4],
     head: u32,
@@ -178,11 +180,34 @@ struct Frame {
 impl Frame {
     fn new(fig: &Figure) -> Frame {
         let (x, y) = ranges(fig);
+        let log_y = wants_log_axis(fig);
+        let y = if log_y {
+            span(
+                fig.series
+                    .iter()
+                    .flat_map(|s| s.y.iter().map(|v| v.log10())),
+                0.05,
+            )
+        } else {
+            y
+        };
         let looks = looks(&fig.series);
-        let (title, subtitle) = short_title(&fig.title);
+        let (title, mut subtitle) = short_title(&fig.title);
+        if let Some(zoom) = zoom_note(fig) {
+            subtitle = if subtitle.is_empty() {
+                zoom
+            } else {
+                short_title(&format!("x — {zoom} · {subtitle}")).1
+            };
+        }
         let mut entries = legend_entries(&fig.series, &looks);
+        let title_lc = fig.title.to_lowercase();
         if let [only] = entries.as_slice()
-            && fig.title.to_lowercase().contains(&only.name.to_lowercase())
+            && only
+                .name
+                .to_lowercase()
+                .split_whitespace()
+                .all(|w| title_lc.contains(w))
         {
             entries.clear();
         }
@@ -196,18 +221,28 @@ impl Frame {
             }
             + legend.len() as u32 * 24
             + 6;
-        let y_fmt = TickFormat::new(y, Y_TICKS);
+        let y_fmt = TickFormat::new(y, Y_TICKS).log(log_y);
         let widest = ticks(y, Y_TICKS)
             .iter()
             .map(|v| text_width(&y_fmt.format(*v), TICK_PX))
             .fold(0.0, f64::max);
         let y_label_area = widest as u32 + 14 + DESC_PX + 14;
         let w = WIDTH;
+        let (mut x, mut y) = (x, y);
         let body_h = if fig.kind == FigureKind::Drawing {
-            // equal scales on both axes: the plot takes the data's aspect ratio
+            // equal scales on both axes: the plot takes the data's aspect ratio, between a
+            // fifth of its width and a fixed height; the ranges widen to keep the scales equal
             let plot_w = (w - y_label_area - 14 - 20) as f64;
-            let aspect = ((y[1] - y[0]) / (x[1] - x[0])).clamp(0.2, 3.0);
-            (plot_w * aspect) as u32 + 56 + 8
+            let plot_h = (plot_w * (y[1] - y[0]) / (x[1] - x[0])).clamp(0.2 * plot_w, 620.0);
+            let widen = |r: &mut [f64; 2], span: f64| {
+                if span > r[1] - r[0] {
+                    let c = 0.5 * (r[0] + r[1]);
+                    *r = [c - 0.5 * span, c + 0.5 * span];
+                }
+            };
+            widen(&mut x, (y[1] - y[0]) * plot_w / plot_h);
+            widen(&mut y, (x[1] - x[0]) * plot_h / plot_w);
+            plot_h as u32 + 56 + 8
         } else {
             HEIGHT - 60
         };
@@ -219,9 +254,14 @@ impl Frame {
             title,
             subtitle,
             x_label: fig.x_label.clone(),
-            y_label: fig.y_label.clone(),
+            y_label: if log_y {
+                format!("{} (log scale)", fig.y_label)
+            } else {
+                fig.y_label.clone()
+            },
             x,
             y_axis: y,
+            log_y,
             plot: [0; 4],
             head,
             y_label_area,
@@ -261,6 +301,11 @@ impl Frame {
         }
     }
 
+    /// A data value in axis units.
+    fn y_of(&self, v: f64) -> f64 {
+        if self.log_y { v.log10() } else { v }
+    }
+
     fn data_size(&self) -> (u32, u32) {
         let [px0, py0, px1, py1] = self.plot;
         let scale = if self.zoomable { ZOOM_SCALE } else { 1 };
@@ -287,7 +332,7 @@ impl Frame {
                 .map_err(|e| e.to_string())?;
         }
         let mut ch = self.body(root)?;
-        let y_fmt = TickFormat::new(self.y_axis, Y_TICKS);
+        let y_fmt = TickFormat::new(self.y_axis, Y_TICKS).log(self.log_y);
         let y_tick = |v: &f64| y_fmt.format(*v);
         ch.configure_mesh()
             .x_desc(&self.x_label)
@@ -356,16 +401,16 @@ impl Frame {
             _ => {
                 s.x.iter()
                     .zip(&s.y)
+                    .map(|(a, b)| (*a, self.y_of(*b)))
                     .filter(|(a, b)| a.is_finite() && b.is_finite())
-                    .map(|(a, b)| (*a, *b))
                     .collect()
             }
         };
         draw_series(&mut ch, s.style, self.kind, pts, colour)
     }
 
-    /// Point labels: a dot on the point and its text above, lifted until it overlaps no other
-    /// label, with a leader line when lifted.
+    /// Point labels: a dot on the point and its text in the head room above the data, on the
+    /// first row where it overlaps no other label, joined to its point by a thin leader line.
     fn draw_annotations(
         &self,
         root: &DrawingArea<SVGBackend, Shift>,
@@ -376,29 +421,30 @@ impl Frame {
         }
         let ch = self.body(root)?;
         let [px0, py0, px1, _] = self.plot;
-        let mut placed: Vec<[i32; 4]> = Vec::new();
         let font_h = 16;
-        for a in &fig.annotations {
-            let (x, y) = ch.backend_coord(&(a.x, a.y));
-            let tw = text_width(&a.text, 13) as i32 + 4;
-            let left = (x - tw / 2).clamp(px0 + 2, px1 - tw - 2);
-            let mut top = y - 8 - font_h;
-            while top > py0 + 2
-                && placed
-                    .iter()
-                    .any(|b| left < b[2] && left + tw > b[0] && top < b[3] && top + font_h > b[1])
-            {
-                top -= 4;
-            }
-            top = top.max(py0 + 2);
-            placed.push([left, top, left + tw, top + font_h]);
-            let e = |e: plotters::drawing::DrawingAreaErrorKind<_>| e.to_string();
+        let mut placed: Vec<(i32, i32, i32)> = Vec::new(); // (row, left, right)
+        let mut order: Vec<&crate::results::Annotation> = fig.annotations.iter().collect();
+        order.sort_by(|a, b| a.x.total_cmp(&b.x));
+        let e = |e: plotters::drawing::DrawingAreaErrorKind<_>| e.to_string();
+        for a in order {
+            let (x, y) = ch.backend_coord(&(a.x, self.y_of(a.y)));
+            let tw = text_width(&a.text, 13) as i32 + 6;
+            let left = (x - tw / 2).clamp(px0 + 2, (px1 - tw - 2).max(px0 + 2));
+            let row = (0..)
+                .find(|r| {
+                    !placed
+                        .iter()
+                        .any(|(pr, l, rt)| pr == r && left < rt + 4 && left + tw + 4 > *l)
+                })
+                .unwrap_or(0);
+            placed.push((row, left, left + tw));
+            let top = py0 + 3 + row * font_h;
             root.draw(&Circle::new((x, y), 3, BLACK.filled()))
                 .map_err(e)?;
-            if y - (top + font_h) > 10 {
+            if y - 4 > top + font_h {
                 root.draw(&PathElement::new(
-                    vec![(x, y - 4), (x, top + font_h)],
-                    RGBColor(120, 120, 120).stroke_width(1),
+                    vec![(x, top + font_h), (x, y - 4)],
+                    RGBColor(150, 150, 150).stroke_width(1),
                 ))
                 .map_err(e)?;
             }
@@ -406,7 +452,7 @@ impl Frame {
                 .into_font()
                 .color(&BLACK)
                 .pos(Pos::new(HPos::Left, VPos::Top));
-            root.draw_text(&a.text, &style, (left + 2, top + 1))
+            root.draw_text(&a.text, &style, (left + 3, top + 1))
                 .map_err(|e| e.to_string())?;
         }
         Ok(())
@@ -636,6 +682,30 @@ fn short_title(title: &str) -> (String, String) {
     (fit(main, TITLE_PX), fit(sub, SUBTITLE_PX))
 }
 
+/// "Zoom on 9.5–13 kHz" when a signal or spectrum is drawn over part of its data.
+fn zoom_note(fig: &Figure) -> Option<String> {
+    let r = fig.x_range?;
+    if !matches!(fig.kind, FigureKind::TimeSeries | FigureKind::Spectrum) {
+        return None;
+    }
+    let [lo, hi] = span(fig.series.iter().flat_map(|s| s.x.iter().copied()), 0.0);
+    let tol = 1e-9 * (hi - lo).abs();
+    if r[0] <= lo + tol && r[1] >= hi - tol {
+        return None;
+    }
+    let unit = fig
+        .x_label
+        .rsplit_once('(')
+        .map(|(_, u)| u.trim_end_matches(')').to_string())
+        .unwrap_or_default();
+    let n = |v: f64| crate::format::sig(v, 4);
+    Some(
+        format!("Zoom on {}–{} {unit}", n(r[0]), n(r[1]))
+            .trim_end()
+            .to_string(),
+    )
+}
+
 /// Lowest and highest finite value, widened by `pad` of the span on each side.
 fn span(vals: impl Iterator<Item = f64>, pad: f64) -> [f64; 2] {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -677,7 +747,9 @@ fn ranges(fig: &Figure) -> ([f64; 2], [f64; 2]) {
             r[0] = 0.0;
         }
         if !fig.annotations.is_empty() {
-            r[1] += 0.12 * (r[1] - r[0]);
+            // head room for the point labels (rows of 16 px in a plot of about 420 px)
+            let rows = fig.annotations.len().min(4) as f64;
+            r[1] += (0.045 * rows + 0.02) * (r[1] - r[0]);
         }
         r
     });
@@ -783,7 +855,7 @@ fn draw_series(
                 .map_err(e)?;
         }
         SeriesStyle::Dashed => {
-            ch.draw_series(LineSeries::new(pts, c.stroke_width(2)))
+            ch.draw_series(LineSeries::new(pts, c.stroke_width(width)))
                 .map_err(e)?;
         }
         SeriesStyle::Markers => {
@@ -800,6 +872,18 @@ fn draw_series(
     Ok(())
 }
 
+/// A chart whose positive values span more than 50:1 (normalised indicators growing a
+/// thousandfold) is drawn on a logarithmic y axis, so that the small ones do not flatten.
+fn wants_log_axis(fig: &Figure) -> bool {
+    if fig.kind != FigureKind::Chart || fig.y_range.is_some() {
+        return false;
+    }
+    let ys = || fig.series.iter().flat_map(|s| s.y.iter().copied());
+    let all_positive = ys().all(|v| v.is_finite() && v > 0.0) && ys().next().is_some();
+    let (lo, hi) = ys().fold((f64::INFINITY, 0.0f64), |(l, h), v| (l.min(v), h.max(v)));
+    all_positive && hi / lo >= 50.0
+}
+
 /// The tick values plotters places on an axis.
 fn ticks(range: [f64; 2], n: usize) -> Vec<f64> {
     let r: RangedCoordf64 = (range[0]..range[1]).into();
@@ -813,6 +897,8 @@ struct TickFormat {
     step: f64,
     decimals: usize,
     exponent: Option<i32>,
+    /// Ticks are decimal logarithms: print 10^v.
+    log: bool,
 }
 
 impl TickFormat {
@@ -845,10 +931,23 @@ impl TickFormat {
             step,
             decimals,
             exponent,
+            log: false,
         }
     }
 
+    fn log(self, log: bool) -> TickFormat {
+        TickFormat { log, ..self }
+    }
+
     fn format(&self, v: f64) -> String {
+        if self.log {
+            let p = 10f64.powf(v);
+            return if (-3.0..=5.0).contains(&v) {
+                crate::format::sig(p, 2)
+            } else {
+                format!("{p:.0e}")
+            };
+        }
         if v.abs() < self.step * 1e-6 {
             return "0".into();
         }
