@@ -350,7 +350,12 @@ fn the_page_escapes_text_from_yaml_and_names_paper_figures() {
     );
     assert!(html.contains("cf. paper Fig. 22f"));
     assert!(html.contains("cf. paper Table 2"));
-    assert_eq!(html.matches("<svg").count(), 3, "one inline SVG per figure");
+    // one inline figure SVG each (its series sit in a nested <svg class="data">)
+    assert_eq!(
+        html.matches("<svg width=").count(),
+        3,
+        "one inline SVG per figure"
+    );
     assert!(html.contains(&format!("gearcrack {}", env!("CARGO_PKG_VERSION"))));
     // the SVG files escape it too
     let svg = std::fs::read_to_string(out.join("figures/small/trend.svg")).unwrap();
