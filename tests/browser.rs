@@ -164,27 +164,19 @@ fn chromium_lays_out_the_whole_report_at_desktop_width() {
     assert!(n("figures") >= 40.0, "inline figures measured: {m}");
     assert!(n("texts") > 1000.0 && n("numbers") > 500.0, "{m}");
     assert!(n("legends") > 10.0 && n("points") > 10_000.0, "{m}");
-    let clipped = list(&m, "clipped");
-    assert!(
-        clipped.is_empty(),
-        "{} SVG texts cut off by their view box: {:?}",
-        clipped.len(),
-        &clipped[..clipped.len().min(12)]
-    );
-    let covered = list(&m, "covered");
-    assert!(
-        covered.is_empty(),
-        "{} data points under a legend: {:?}",
-        covered.len(),
-        &covered[..covered.len().min(12)]
-    );
-    let wrapped = list(&m, "wrapped");
-    assert!(
-        wrapped.is_empty(),
-        "{} numbers wrapped in their cells: {:?}",
-        wrapped.len(),
-        &wrapped[..wrapped.len().min(12)]
-    );
+    for (key, what) in [
+        ("clipped", "SVG texts cut off by their view box"),
+        ("covered", "data points under a legend"),
+        ("wrapped", "numbers wrapped in their cells"),
+    ] {
+        let found = list(&m, key);
+        assert!(
+            found.is_empty(),
+            "{} {what}: {:?}",
+            found.len(),
+            &found[..found.len().min(12)]
+        );
+    }
 
     // a screenshot of the top of the page: not blank, and the first figures drawn in colour
     let png = dir.path().join("page.png");
