@@ -93,16 +93,17 @@ pub fn mesh_for(pair: &PairParams) -> Result<MeshGeometry, ContactError> {
     })
 }
 
-/// Contact-ratio formula, "Eq." of paper Fig. 5 (spec §1.3, paper ref. \[18\]):
-/// ε = [sqrt(r_a1² − r_b1²) + sqrt(r_a2² − r_b2²) − a sin α0] / (π m cos α0).
+/// Contact-ratio formula, "Eq." of paper Fig. 5 (docs/model.md §1.3, paper ref. \[18\]), at the
+/// working centre distance a_w and pressure angle α_w of a shifted pair (a, α0 without shift):
+/// ε = [sqrt(r_a1² − r_b1²) + sqrt(r_a2² − r_b2²) − a_w sin α_w] / (π m cos α0).
 pub fn contact_ratio_formula(mesh: &MeshGeometry) -> f64 {
     let (p, g) = (&mesh.pinion, &mesh.gear);
-    let a = p.pitch_radius + g.pitch_radius;
-    let alpha0 = p.pressure_angle;
+    let a = mesh.centre_distance;
+    let alpha_w = mesh.working_pressure_angle;
     ((p.tip_radius.powi(2) - p.base_radius.powi(2)).sqrt()
         + (g.tip_radius.powi(2) - g.base_radius.powi(2)).sqrt()
-        - a * alpha0.sin())
-        / (PI * p.module * alpha0.cos())
+        - a * alpha_w.sin())
+        / (PI * p.module * p.pressure_angle.cos())
 }
 
 /// Worst-case relative counting error of the mean number of contact points with `steps` steps per
@@ -200,7 +201,8 @@ pub struct MeshLayout {
     tooth_rotation: Vec<(f64, f64)>,
     /// F·t̂ (zero up to rounding), so that s = X·t̂ − F·t̂.
     f_dot_t: f64,
-    /// The whole involute flank, base circle to tip: parameters [−α2, a_tip] and end points.
+    /// The whole involute flank, from its start (base circle or fillet joint) to the tip: parameters
+    /// [a_start, a_tip] and end points.
     flank: FlankPart,
     /// The active profile, from the radius of the start of contact A to the tip (spec §1.3).
     active: FlankPart,
@@ -248,14 +250,15 @@ impl MeshLayout {
                 }
             })?;
         let p = &mesh.pinion;
-        let alpha0 = p.pressure_angle;
-        let normal = [alpha0.cos(), -alpha0.sin()];
-        let direction = [alpha0.sin(), alpha0.cos()];
+        let alpha_w = mesh.working_pressure_angle;
+        let normal = [alpha_w.cos(), -alpha_w.sin()];
+        let direction = [alpha_w.sin(), alpha_w.cos()];
         // The origin of φ (spec §1.4): tooth 0 engages, its involute touching the LOA at A, at
         // φ = 0. The involute point of parameter a lies on the LOA, with its normal along t̂, when
-        // the centre line is at θ = a − α0, and it is then at s = R_b1 (a + α2) (spec §1.1); at A,
-        // a = s_A/R_b1 − α2. This fixes the numbering only; the search below does not use it.
-        let theta0 = mesh.s_a / p.base_radius - p.alpha2 - alpha0;
+        // the centre line is at θ = a − α_w, and it is then at s = R_b1 (a + α2) (docs/model.md
+        // §1.1); at A, a = s_A/R_b1 − α2. This fixes the numbering only; the search below does
+        // not use it.
+        let theta0 = mesh.s_a / p.base_radius - p.alpha2 - alpha_w;
         let z = p.teeth as usize;
         let tooth_rotation: Vec<(f64, f64)> = (0..z)
             .map(|n| {
@@ -263,12 +266,15 @@ impl MeshLayout {
                 (c, s)
             })
             .collect();
-        let flank = FlankPart::new(p, &tooth_rotation, -p.alpha2, p.tip_param);
+        // The involute flank, from where it starts (the base circle, or its joint with the root
+        // fillet) to the tip: the same profile as the stiffness model's (docs/model.md §1.2).
+        let flank = FlankPart::new(p, &tooth_rotation, p.involute_start_param, p.tip_param);
         // Every point of the LOA line at distance s from F has radius sqrt(r_b1² + s²) from O1, so
         // a crossing with s ≥ s_A lies on the flank at r ≥ r_A = sqrt(r_b1² + s_A²): the active
         // profile, involute parameter a_A = sqrt(r_A²/r_b1² − 1) − α2 (spec §1.1, §1.3).
         let r_a_start = p.base_radius.hypot(mesh.s_a);
-        let a_active = ((r_a_start / p.base_radius).powi(2) - 1.0).max(0.0).sqrt() - p.alpha2;
+        let a_active = (((r_a_start / p.base_radius).powi(2) - 1.0).max(0.0).sqrt() - p.alpha2)
+            .max(p.involute_start_param);
         let active = FlankPart::new(p, &tooth_rotation, a_active, p.tip_param);
         let f_dot_t = p.base_radius * (normal[0] * direction[0] + normal[1] * direction[1]);
         Ok(Self {
@@ -357,7 +363,7 @@ impl MeshLayout {
         Self::to_global(rot, self.mesh.pinion.involute_point(a))
     }
 
-    /// Tooth n's loaded involute flank in the global frame, `points` points from base to tip.
+    /// Tooth n's loaded involute flank in the global frame, `points` points from its start to the tip.
     pub fn flank_polyline(&self, tooth: usize, phi: f64, points: usize) -> Vec<[f64; 2]> {
         let n = points.max(2);
         let (a0, a1) = self.flank.range;
@@ -455,7 +461,7 @@ impl MeshLayout {
             .collect()
     }
 
-    /// Every crossing of a whole involute flank (base circle to tip) with the extended line of
+    /// Every crossing of a whole involute flank (its start to the tip) with the extended line of
     /// the LOA at pinion angle φ, in tooth order (paper Fig. 3, first test, literally). Crossings
     /// behind F have s < 0.
     pub fn intersections(&self, phi: f64) -> Vec<Intersection> {
@@ -1222,5 +1228,126 @@ mod tests {
         };
         let msg = fig5_study(&base, &huge).unwrap_err().to_string();
         assert!(msg.contains("too many gear teeth"), "{msg}");
+    }
+
+    /// Pairs beyond the paper's: profile shift, the fillet straight onto the involute, root
+    /// circles above the base circle, the rack-cut fillet with an undercut pinion.
+    fn other_pairs() -> Vec<PairParams> {
+        use crate::params::RootFillet;
+        let mut out = Vec::new();
+        for (zp, zg, x1, x2, fillet) in [
+            (25, 30, 0.4, -0.2, RootFillet::Circular),
+            (20, 60, 0.3, 0.1, RootFillet::Circular),
+            (31, 43, -0.2, 0.2, RootFillet::Circular),
+            (18, 40, 0.5, 0.5, RootFillet::Circular),
+            (45, 200, 0.0, 0.0, RootFillet::Circular),
+            (14, 45, 0.0, 0.0, RootFillet::RackGenerated),
+            (25, 30, 0.4, -0.2, RootFillet::RackGenerated),
+        ] {
+            let mut p = pair(zp, zg);
+            p.pinion.profile_shift = x1;
+            p.gear.profile_shift = x2;
+            p.root_fillet = fillet;
+            p.pinion.backup_ratio = 1.0;
+            p.gear.backup_ratio = 1.0;
+            out.push(p);
+        }
+        out
+    }
+
+    /// Closed form of the contact ratio computed here from scratch: α_w by bisection on
+    /// inv α_w = inv α0 + 2 tan α0 (x1 + x2)/(z1 + z2), a_w = a cos α0 / cos α_w, the tip radii
+    /// with the tip shortening k = (x1 + x2) − (a_w − a)/m, and the contact segment clipped to the
+    /// involute starts.
+    fn closed_form_ratio(p: &PairParams, mesh: &MeshGeometry) -> f64 {
+        let (z1, z2) = (p.pinion.teeth as f64, p.gear.teeth as f64);
+        let (x1, x2, m, a0) = (
+            p.pinion.profile_shift,
+            p.gear.profile_shift,
+            p.module,
+            p.pressure_angle,
+        );
+        let inv = |a: f64| a.tan() - a;
+        let target = inv(a0) + 2.0 * a0.tan() * (x1 + x2) / (z1 + z2);
+        let (mut lo, mut hi) = (1e-6, 1.5);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if inv(mid) < target {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        let aw = 0.5 * (lo + hi);
+        let a = m * (z1 + z2) / 2.0;
+        let a_w = a * a0.cos() / aw.cos();
+        let k = ((x1 + x2) - (a_w - a) / m).max(0.0);
+        let (rb1, rb2) = (m * z1 / 2.0 * a0.cos(), m * z2 / 2.0 * a0.cos());
+        let ra1 = m * z1 / 2.0 + (1.0 + x1 - k) * m;
+        let ra2 = m * z2 / 2.0 + (1.0 + x2 - k) * m;
+        let l = a_w * aw.sin();
+        let s_a = (l - (ra2 * ra2 - rb2 * rb2).sqrt())
+            .max((mesh.pinion.involute_start_radius().powi(2) - rb1 * rb1).sqrt());
+        let s_b = (ra1 * ra1 - rb1 * rb1)
+            .sqrt()
+            .min(l - (mesh.gear.involute_start_radius().powi(2) - rb2 * rb2).sqrt());
+        (s_b - s_a) / (PI * m * a0.cos())
+    }
+
+    #[test]
+    fn other_pairs_count_contacts_to_the_closed_form_within_0_2_percent() {
+        for p in other_pairs() {
+            let mesh = mesh_for(&p).unwrap();
+            let what = format!(
+                "{}/{} x {}/{} {:?}",
+                p.pinion.teeth,
+                p.gear.teeth,
+                p.pinion.profile_shift,
+                p.gear.profile_shift,
+                p.root_fillet
+            );
+            let closed = closed_form_ratio(&p, &mesh);
+            assert!(
+                (mesh.contact_ratio() - closed).abs() < 1e-9 * closed,
+                "{what}: {} vs {closed}",
+                mesh.contact_ratio()
+            );
+            if !mesh.pinion.undercut && !mesh.gear.undercut {
+                assert!(
+                    (contact_ratio_formula(&mesh) - closed).abs() < 1e-9 * closed,
+                    "{what}"
+                );
+            }
+            let steps = minimum_steps(p.pinion.teeth, closed);
+            let c = contact_ratio_case(&p, steps).unwrap();
+            let rel = (c.code - closed).abs() / closed;
+            assert!(
+                rel < PAPER_RELATIVE_ERROR_BOUND,
+                "{what}: code {} vs {closed}",
+                c.code
+            );
+        }
+    }
+
+    #[test]
+    fn other_pairs_find_the_closed_form_contacts_on_their_own_flanks() {
+        for p in other_pairs() {
+            let l = layout(&p);
+            let m = l.mesh();
+            for k in 0..600 {
+                let phi = 0.0123 + k as f64 * 0.0104;
+                let numeric = l.contact_points(phi);
+                let closed = m.contacts(phi);
+                assert_eq!(numeric.len(), closed.len(), "φ = {phi}");
+                let mut sorted = numeric.clone();
+                sorted.sort_by(|a, b| a.s.partial_cmp(&b.s).unwrap().reverse());
+                for (x, &(tooth, s)) in sorted.iter().zip(closed.as_slice()) {
+                    assert_eq!(x.tooth, tooth);
+                    assert!((x.s - s).abs() < 1e-9, "{} vs {s}", x.s);
+                    // on the modelled involute, never below its start
+                    assert!(x.param >= m.pinion.involute_start_param - 1e-12);
+                }
+            }
+        }
     }
 }

@@ -1,0 +1,44 @@
+//! What an experiment asks for, once its outputs and claims are validated: the typed specs and
+//! what they need ([`Needs`]).
+
+use super::claims::{self, ClaimSpec};
+use super::needs::Needs;
+use super::outputs::{self, Output};
+use super::preflight;
+use crate::experiment::{Experiment, InputError};
+
+/// A validated experiment: its typed outputs and claims, and what they need.
+pub struct Plan {
+    pub outputs: Vec<Output>,
+    pub claims: Vec<ClaimSpec>,
+    pub needs: Needs,
+}
+
+impl Plan {
+    /// Validates the outputs and claims of an experiment and runs the preflight checks of the
+    /// physical models; every error is located in the experiment file.
+    pub fn new(exp: &Experiment) -> Result<Plan, InputError> {
+        let mesh = preflight::pair(exp)?;
+        let outputs = outputs::parse_all(exp)?;
+        let claims = claims::parse_all(exp)?;
+        let mut needs = Needs {
+            stiffness: !exp.sweeps.is_empty(),
+            ..Needs::default()
+        };
+        for (o, item) in outputs.iter().zip(&exp.outputs) {
+            needs.at = item.field.clone();
+            o.needs(&mut needs);
+        }
+        for c in &claims {
+            needs.at = exp.claims[c.item].field.clone();
+            c.check.needs(&mut needs);
+        }
+        needs.at.clear();
+        preflight::models(exp, &mesh, &needs)?;
+        Ok(Plan {
+            outputs,
+            claims,
+            needs,
+        })
+    }
+}
