@@ -18,6 +18,8 @@ pub enum StudyError {
     Contact(String),
     #[error("signal analysis: {0}")]
     Signal(String),
+    #[error("{0}")]
+    FiniteElement(#[from] crate::fe::FeError),
     #[error("internal error: {0}")]
     Internal(String),
 }

@@ -69,6 +69,9 @@ registry! {
     spectral_peak_trend::SpectralPeakTrend,
     condition_trend::ConditionTrend,
     noise_sensitivity::NoiseSensitivity,
+    fe_tooth_stiffness::FeToothStiffness,
+    fe_convergence::FeConvergence,
+    fe_mesh::FeMesh,
 }
 
 /// One requested output.
