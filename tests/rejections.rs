@@ -644,6 +644,20 @@ fn cases() -> Vec<(&'static str, String, &'static str, &'static str)> {
             "out of range",
         ),
         (
+            "fe positions",
+            output(&format!(
+                "  - {{kind: fe_tooth_stiffness, id: f, clp_percent: [0], positions: 40}}{r}\n"
+            )),
+            "outputs[1].positions",
+            "out of range",
+        ),
+        (
+            "fe mesh positions",
+            output(&format!("  - {{kind: fe_mesh, id: f, positions: 1}}{r}\n")),
+            "outputs[1].positions",
+            "out of range",
+        ),
+        (
             "ratio fit degree",
             output(&format!(
                 "  - {{kind: stiffness_ratio, id: r, clp_percent: [0], positions: 5, fit_degree: 5}}{r}\n"
