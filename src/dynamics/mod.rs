@@ -13,6 +13,7 @@
 //! δ ≈ 1e-5 m). The paper's literal formulation is the test oracle (`model::literal`).
 
 pub mod friction;
+mod kernel;
 mod model;
 mod modes;
 mod rk4;
@@ -23,8 +24,9 @@ pub use friction::{
 };
 pub use modes::{MIN_SAMPLES_PER_PERIOD, Mode, ModeKind, check_sampling, natural_frequencies};
 
-use crate::params::{ModelOptions, OperatingParams, PairParams, SimulationParams};
+use crate::params::{FrictionLoad, ModelOptions, OperatingParams, PairParams, SimulationParams};
 use crate::stiffness::MeshStiffness;
+use kernel::{Coeffs, DynamicForcing, LanePath, Lanes, REDUCED, Schedule, StaticForcing};
 use model::{ExcitationTable, Lumped, require};
 use serde::Serialize;
 
@@ -168,6 +170,9 @@ fn check_stiffness(pair: &PairParams, stiffness: &MeshStiffness) -> Result<(), D
 /// (spec §4.5), fixed-step RK4 at `sim.sample_rate` for `sim.revolutions` pinion revolutions,
 /// keeping the last `sim.kept_revolutions` (spec §4.7). All inputs are validated first; the
 /// sample rate must resolve the highest natural frequency at the maximum K_T (spec P14).
+///
+/// The recorded y1 and F_m depend on the (y1, y2, q) coordinates only; the kernel integrates
+/// that subsystem (module `kernel`), with the same numbers as the twelve-state model.
 pub fn simulate(
     pair: &PairParams,
     op: &OperatingParams,
@@ -175,52 +180,267 @@ pub fn simulate(
     opts: &ModelOptions,
     stiffness: &MeshStiffness,
 ) -> Result<Response, DynamicsError> {
-    check_stiffness(pair, stiffness)?;
-    let model = Lumped::new(pair, op, &stiffness.mesh)?;
-    check_sample_rate(sim)?;
-    check_revolutions(sim)?;
-    let n = samples_per_revolution(sim, op)?;
-    let table = ExcitationTable::new(stiffness, model.mu, n, sim.phase_offset)?;
-    let kt_max = table.max_kt();
-    modes::check_sampling_lumped(&model, sim.sample_rate, kt_max)?;
-
-    let samples = sim.revolutions as usize * n;
-    let first_kept = (sim.revolutions - sim.kept_revolutions) as usize * n;
-    let kept = samples - first_kept;
-    let mut y1 = Vec::with_capacity(kept);
-    let mut mesh_force = Vec::with_capacity(kept);
-    let z0 = model.initial_state(opts.initial_conditions, &table.half_steps[0]);
-    let load = opts.friction_load;
-    table.integrate(
-        samples,
-        1.0 / sim.sample_rate,
-        z0,
-        |z, e| model.rhs(z, e, load),
-        |k, z, e| {
-            if k >= first_kept {
-                y1.push(z[2]);
-                mesh_force.push(model.mesh_force(z, e.kt));
-            }
-        },
-    );
-    let mesh_force_min = mesh_force.iter().copied().fold(f64::INFINITY, f64::min);
-    let mesh_force_max = mesh_force.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    if !y1.iter().all(|v| v.is_finite()) {
-        return Err(DynamicsError::Numerical(
-            "the integration produced non-finite displacements".into(),
-        ));
+    let p = Prepared::new(&Case {
+        pair,
+        op,
+        sim,
+        opts,
+        stiffness,
+    })?;
+    let kept = p.schedule.samples - p.schedule.first_kept;
+    let (mut y1, mut mesh_force) = (vec![0.0; kept], vec![0.0; kept]);
+    let mut out = kernel::Record::new(&mut y1, &mut mesh_force);
+    let c = &p.coeffs;
+    match p.load {
+        FrictionLoad::Static => {
+            kernel::run_single(c, &p.static_forcing(), p.schedule, p.z0, &mut out)
+        }
+        FrictionLoad::Dynamic => {
+            kernel::run_single(c, &p.dynamic_forcing(), p.schedule, p.z0, &mut out)
+        }
     }
-    Ok(Response {
-        y1,
-        mesh_force,
-        sample_rate: sim.sample_rate,
-        samples_per_revolution: n,
-        mesh_force_min,
-        mesh_force_max,
-        contact_loss: mesh_force_min < 0.0,
-        mesh_stiffness_mean: table.mean_kt(),
-        mesh_stiffness_max: kt_max,
-    })
+    let extremes = Extremes::of(&out);
+    p.finish(y1, mesh_force, extremes)
+}
+
+/// The inputs of one simulation, for [`simulate_batch`].
+#[derive(Debug, Clone, Copy)]
+pub struct Case<'a> {
+    pub pair: &'a PairParams,
+    pub op: &'a OperatingParams,
+    pub sim: &'a SimulationParams,
+    pub opts: &'a ModelOptions,
+    pub stiffness: &'a MeshStiffness,
+}
+
+/// Number of cases [`simulate_batch`] integrates side by side.
+pub const LANES: usize = kernel::LANES;
+
+/// [`simulate`] for several cases at once: the cases that share the step count, the step and
+/// the friction-load option are integrated [`LANES`] at a time in SIMD lanes, each lane with
+/// its own excitation table and parameters. Result `i` is bit-identical to
+/// `simulate(cases[i]…)`, errors included.
+pub fn simulate_batch(cases: &[Case<'_>]) -> Vec<Result<Response, DynamicsError>> {
+    let prepared: Vec<Result<Prepared, DynamicsError>> = cases.iter().map(Prepared::new).collect();
+    let mut results: Vec<Option<Result<Response, DynamicsError>>> =
+        prepared.iter().map(|_| None).collect();
+    // groups of cases that can share lanes, in first-seen order
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    for (i, p) in prepared.iter().enumerate() {
+        match p {
+            Err(e) => results[i] = Some(Err(e.clone())),
+            Ok(p) => {
+                let key = p.lane_key();
+                match groups
+                    .iter_mut()
+                    .find(|g| prepared[g[0]].as_ref().is_ok_and(|q| q.lane_key() == key))
+                {
+                    Some(g) => g.push(i),
+                    None => groups.push(vec![i]),
+                }
+            }
+        }
+    }
+    let ok = |i: usize| prepared[i].as_ref().expect("grouped cases are prepared");
+    for group in &groups {
+        for chunk in group.chunks(LANES) {
+            // unused lanes repeat the chunk's last case; their results are dropped
+            let lanes: [&Prepared; LANES] =
+                std::array::from_fn(|l| ok(chunk[l.min(chunk.len() - 1)]));
+            for (l, (y1, mesh_force, extremes)) in
+                run_lanes(&lanes, LanePath::Fastest).into_iter().enumerate()
+            {
+                if let Some(&i) = chunk.get(l) {
+                    results[i] = Some(lanes[l].finish(y1, mesh_force, extremes));
+                }
+            }
+        }
+    }
+    results
+        .into_iter()
+        .map(|r| r.expect("every case has a result"))
+        .collect()
+}
+
+/// What the kernel tracked of F_m and y1 while recording.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Extremes {
+    mesh_force_min: f64,
+    mesh_force_max: f64,
+    finite: bool,
+}
+
+impl Extremes {
+    fn of(r: &kernel::Record<'_>) -> Self {
+        Self {
+            mesh_force_min: r.mesh_force_min,
+            mesh_force_max: r.mesh_force_max,
+            finite: r.finite,
+        }
+    }
+}
+
+/// Integrates `LANES` prepared cases of one lane group side by side; (y1, F_m) per lane.
+fn run_lanes(lanes: &[&Prepared; LANES], path: LanePath) -> Vec<(Vec<f64>, Vec<f64>, Extremes)> {
+    let s = lanes[0].schedule;
+    let kept = s.samples - s.first_kept;
+    let mut bufs: Vec<(Vec<f64>, Vec<f64>)> = (0..LANES)
+        .map(|_| (vec![0.0; kept], vec![0.0; kept]))
+        .collect();
+    let mut out: [kernel::Record<'_>; LANES] = {
+        let mut it = bufs.iter_mut();
+        std::array::from_fn(|_| {
+            let (y1, mesh_force) = it.next().expect("one buffer per lane");
+            kernel::Record::new(y1, mesh_force)
+        })
+    };
+    let c = Coeffs::lanes(&lanes.map(|p| p.coeffs));
+    let z0: [Lanes<LANES>; REDUCED] = std::array::from_fn(|i| Lanes::gather(lanes, |p| p.z0[i]));
+    let len = lanes[0].table.half_steps.len();
+    match lanes[0].load {
+        FrictionLoad::Static => {
+            let table: Vec<StaticForcing<Lanes<LANES>>> = (0..len)
+                .map(|j| {
+                    let e = lanes.map(|p| p.static_entry(j));
+                    StaticForcing {
+                        kt: Lanes::gather(&e, |e| e.kt),
+                        drive: Lanes::gather(&e, |e| e.drive),
+                    }
+                })
+                .collect();
+            kernel::run_lanes(&c, &table, s, &z0, &mut out, path);
+        }
+        FrictionLoad::Dynamic => {
+            let table: Vec<DynamicForcing<Lanes<LANES>>> = (0..len)
+                .map(|j| {
+                    let e = lanes.map(|p| DynamicForcing::new(&p.table.half_steps[j]));
+                    DynamicForcing {
+                        kt: Lanes::gather(&e, |e| e.kt),
+                        m1: Lanes::gather(&e, |e| e.m1),
+                        m2: Lanes::gather(&e, |e| e.m2),
+                    }
+                })
+                .collect();
+            kernel::run_lanes(&c, &table, s, &z0, &mut out, path);
+        }
+    }
+    let extremes = out.map(|r| Extremes::of(&r));
+    bufs.into_iter()
+        .zip(extremes)
+        .map(|((y1, mesh_force), x)| (y1, mesh_force, x))
+        .collect()
+}
+
+/// One validated simulation, ready to integrate.
+struct Prepared {
+    model: Lumped,
+    coeffs: Coeffs<f64>,
+    load: FrictionLoad,
+    schedule: Schedule,
+    samples_per_revolution: usize,
+    sample_rate: f64,
+    table: ExcitationTable,
+    kt_max: f64,
+    /// Initial state of the (y1, y2, q) subsystem.
+    z0: [f64; REDUCED],
+}
+
+impl Prepared {
+    /// Validates the inputs (in the order of the checks' documentation in [`simulate`]) and
+    /// tabulates the excitation.
+    fn new(case: &Case<'_>) -> Result<Self, DynamicsError> {
+        let Case {
+            pair,
+            op,
+            sim,
+            opts,
+            stiffness,
+        } = *case;
+        check_stiffness(pair, stiffness)?;
+        let model = Lumped::new(pair, op, &stiffness.mesh)?;
+        check_sample_rate(sim)?;
+        check_revolutions(sim)?;
+        let n = samples_per_revolution(sim, op)?;
+        let table = ExcitationTable::new(stiffness, model.mu, n, sim.phase_offset)?;
+        let kt_max = table.max_kt();
+        modes::check_sampling_lumped(&model, sim.sample_rate, kt_max)?;
+        let samples = sim.revolutions as usize * n;
+        let first_kept = (sim.revolutions - sim.kept_revolutions) as usize * n;
+        let z0 =
+            kernel::reduce(&model.initial_state(opts.initial_conditions, &table.half_steps[0]));
+        Ok(Self {
+            coeffs: Coeffs::of(&model),
+            model,
+            load: opts.friction_load,
+            schedule: Schedule {
+                samples,
+                first_kept,
+                h: 1.0 / sim.sample_rate,
+            },
+            samples_per_revolution: n,
+            sample_rate: sim.sample_rate,
+            table,
+            kt_max,
+            z0,
+        })
+    }
+
+    /// Cases with equal keys can share SIMD lanes (same schedule and table length, same kind
+    /// of forcing).
+    fn lane_key(&self) -> (usize, usize, u64, usize, FrictionLoad) {
+        (
+            self.schedule.samples,
+            self.schedule.first_kept,
+            self.schedule.h.to_bits(),
+            self.table.half_steps.len(),
+            self.load,
+        )
+    }
+
+    fn static_forcing(&self) -> Vec<StaticForcing<f64>> {
+        (0..self.table.half_steps.len())
+            .map(|j| self.static_entry(j))
+            .collect()
+    }
+
+    /// Entry `j` of the static-load forcing table.
+    #[inline]
+    fn static_entry(&self, j: usize) -> StaticForcing<f64> {
+        StaticForcing::new(&self.coeffs, &self.model, &self.table.half_steps[j])
+    }
+
+    fn dynamic_forcing(&self) -> Vec<DynamicForcing<f64>> {
+        self.table
+            .half_steps
+            .iter()
+            .map(DynamicForcing::new)
+            .collect()
+    }
+
+    /// The response from the recorded y1 and F_m.
+    fn finish(
+        &self,
+        y1: Vec<f64>,
+        mesh_force: Vec<f64>,
+        x: Extremes,
+    ) -> Result<Response, DynamicsError> {
+        if !x.finite {
+            return Err(DynamicsError::Numerical(
+                "the integration produced non-finite displacements".into(),
+            ));
+        }
+        Ok(Response {
+            y1,
+            mesh_force,
+            sample_rate: self.sample_rate,
+            samples_per_revolution: self.samples_per_revolution,
+            mesh_force_min: x.mesh_force_min,
+            mesh_force_max: x.mesh_force_max,
+            contact_loss: x.mesh_force_min < 0.0,
+            mesh_stiffness_mean: self.table.mean_kt(),
+            mesh_stiffness_max: self.kt_max,
+        })
+    }
 }
 
 #[cfg(test)]

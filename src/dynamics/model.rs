@@ -5,9 +5,10 @@ use super::DynamicsError;
 use super::friction::{
     ContactArms, FrictionLoads, friction, friction_with_arms, static_normal_load,
 };
-use super::rk4::rk4_step;
 use crate::geometry::MeshGeometry;
-use crate::params::{FrictionLoad, InitialConditions, OperatingParams, PairParams};
+#[cfg(test)]
+use crate::params::FrictionLoad;
+use crate::params::{InitialConditions, OperatingParams, PairParams};
 use crate::stiffness::{MeshStiffness, PairContact, PairStiffnessTable};
 use std::f64::consts::TAU;
 use std::sync::Arc;
@@ -64,15 +65,15 @@ pub(crate) struct Lumped {
     /// Nominal pinion speed Ω1 = 2π f_s (rad/s).
     pub omega1: f64,
     /// Derived coefficients of the right-hand side (multiplications instead of divisions).
-    inv_m1: f64,
-    inv_m2: f64,
+    pub inv_m1: f64,
+    pub inv_m2: f64,
     /// R_b1/I1, R_b2/I2.
-    rb1_i1: f64,
-    rb2_i2: f64,
-    inv_rb1: f64,
-    inv_rb2: f64,
+    pub rb1_i1: f64,
+    pub rb2_i2: f64,
+    pub inv_rb1: f64,
+    pub inv_rb2: f64,
     /// R_b1²/I1 + R_b2²/I2, the coefficient of F_m in q̈.
-    cq: f64,
+    pub cq: f64,
 }
 
 impl Lumped {
@@ -175,7 +176,7 @@ impl Lumped {
     }
 
     /// Mesh force F_m = K_T δ + C_T δ̇ with δ = q − y1 + y2 (spec §4.4), production state.
-    #[inline(always)]
+    #[cfg(test)]
     pub fn mesh_force(&self, z: &State, kt: f64) -> f64 {
         let delta = z[4] - z[2] + z[3];
         let ddelta = z[10] - z[8] + z[9];
@@ -183,7 +184,7 @@ impl Lumped {
     }
 
     /// Normal load of the friction force (spec §4.3, P2): static F_N or the dynamic F_m.
-    #[inline(always)]
+    #[cfg(test)]
     fn friction_load(&self, load: FrictionLoad, fm: f64) -> f64 {
         match load {
             FrictionLoad::Static => self.f_n,
@@ -193,8 +194,9 @@ impl Lumped {
 
     /// Paper eqs. (15)–(20) with the corrections of spec §4.4 (−F_m in (18), I2 in (20)), in the
     /// coordinates (x1, x2, y1, y2, q, p) of spec §4.5: q̈ = R_b1 θ̈1 − R_b2 θ̈2 and
-    /// p̈ = I1 θ̈1/R_b1 + I2 θ̈2/R_b2 with θ̈1, θ̈2 from (19)–(20).
-    #[inline(always)]
+    /// p̈ = I1 θ̈1/R_b1 + I2 θ̈2/R_b2 with θ̈1, θ̈2 from (19)–(20). The twelve-state reference
+    /// of the production kernel (`kernel`), which integrates the (y1, y2, q) subsystem.
+    #[cfg(test)]
     pub fn rhs(&self, z: &State, e: &Excitation, load: FrictionLoad) -> State {
         let [x1, x2, y1, y2, _q, _p, vx1, vx2, vy1, vy2, vq, vp] = *z;
         let fm = self.mesh_force(z, e.kt);
@@ -405,37 +407,16 @@ impl ExcitationTable {
 
     /// Integrates `samples` samples (`samples − 1` RK4 steps of `h`) of ż = rhs(z, excitation)
     /// from `z0` at sample 0; calls `record(k, z_k, excitation_k)` at every sample k.
+    #[cfg(test)]
     pub fn integrate<const D: usize>(
         &self,
         samples: usize,
         h: f64,
         z0: [f64; D],
         rhs: impl Fn(&[f64; D], &Excitation) -> [f64; D],
-        mut record: impl FnMut(usize, &[f64; D], &Excitation),
+        record: impl FnMut(usize, &[f64; D], &Excitation),
     ) {
-        let table = &self.half_steps[..];
-        let len = table.len();
-        let mut z = z0;
-        let mut j = 0usize; // half-step index of the current sample, always even, < len
-        for k in 0..samples {
-            let e0 = &table[j];
-            record(k, &z, e0);
-            if k + 1 == samples {
-                break;
-            }
-            let e1 = &table[j + 1];
-            let j2 = if j + 2 == len { 0 } else { j + 2 };
-            let e2 = &table[j2];
-            z = rk4_step(&z, h, |stage, y| {
-                let e = match stage {
-                    0 => e0,
-                    1 => e1,
-                    _ => e2,
-                };
-                rhs(y, e)
-            });
-            j = j2;
-        }
+        super::kernel::integrate(&self.half_steps, samples, h, z0, rhs, record)
     }
 }
 

@@ -1,5 +1,7 @@
 //! Fixed-step classical fourth-order Runge–Kutta ("ODE4", spec §4.7).
 
+use super::kernel::Real;
+
 /// Stage instants of one RK4 step, in half steps after the step's start: t, t + Δt/2, t + Δt.
 pub(crate) const STAGE_START: usize = 0;
 pub(crate) const STAGE_MID: usize = 1;
@@ -7,20 +9,36 @@ pub(crate) const STAGE_END: usize = 2;
 
 /// One classical RK4 step of ż = f(stage, z) with step h (spec §4.7). `stage` tells `f` at which
 /// instant it is evaluated (in half steps from the start of the step: 0, 1, 1, 2), so a
-/// time-dependent excitation can be looked up instead of recomputed.
+/// time-dependent excitation can be looked up instead of recomputed. Generic over the number
+/// type so that a batch of cases in SIMD lanes performs the scalar operations lane by lane.
 #[inline(always)]
-pub(crate) fn rk4_step<const D: usize>(
-    z: &[f64; D],
+pub(crate) fn rk4_step<T: Real, const D: usize>(
+    z: &[T; D],
     h: f64,
-    mut f: impl FnMut(usize, &[f64; D]) -> [f64; D],
-) -> [f64; D] {
-    let shifted = |k: &[f64; D], c: f64| -> [f64; D] { std::array::from_fn(|i| z[i] + c * k[i]) };
+    mut f: impl FnMut(usize, &[T; D]) -> [T; D],
+) -> [T; D] {
+    let half = T::splat(0.5 * h);
     let k1 = f(STAGE_START, z);
-    let k2 = f(STAGE_MID, &shifted(&k1, 0.5 * h));
-    let k3 = f(STAGE_MID, &shifted(&k2, 0.5 * h));
-    let k4 = f(STAGE_END, &shifted(&k3, h));
-    let w = h / 6.0;
-    std::array::from_fn(|i| z[i] + w * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]))
+    let k2 = f(STAGE_MID, &shifted(z, &k1, half));
+    let k3 = f(STAGE_MID, &shifted(z, &k2, half));
+    let k4 = f(STAGE_END, &shifted(z, &k3, T::splat(h)));
+    let w = T::splat(h / 6.0);
+    let two = T::splat(2.0);
+    let mut out = *z;
+    for i in 0..D {
+        out[i] = z[i] + w * (k1[i] + two * (k2[i] + k3[i]) + k4[i]);
+    }
+    out
+}
+
+/// z + c k, component by component.
+#[inline(always)]
+fn shifted<T: Real, const D: usize>(z: &[T; D], k: &[T; D], c: T) -> [T; D] {
+    let mut out = *z;
+    for i in 0..D {
+        out[i] = z[i] + c * k[i];
+    }
+    out
 }
 
 /// RK4 amplification factor R(z) = 1 + z + z²/2 + z³/6 + z⁴/24 of the linear test equation

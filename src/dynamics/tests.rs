@@ -5,6 +5,7 @@ use super::model::{Excitation, ExcitationTable, Lumped, State, literal};
 use super::*;
 use crate::geometry::MeshGeometry;
 use crate::geometry::tests::paper_pair;
+use crate::params::ModelOptions;
 use crate::params::{FrictionLoad, InitialConditions, RootAngle};
 use crate::stiffness::PairStiffnessTable;
 use std::sync::Arc;
@@ -327,4 +328,180 @@ fn coordinate_change_round_trips() {
     let (q, p) = m.to_qp(1.3, -0.4);
     let (a, b) = m.to_thetas(q, p);
     assert!((a - 1.3).abs() < 1e-15 && (b + 0.4).abs() < 1e-15);
+}
+
+/// The recorded (y1, F_m) of the twelve-state production model integrated literally, as
+/// `simulate` computed them before the subsystem kernel.
+fn twelve_state_record(
+    op: &OperatingParams,
+    sim: &SimulationParams,
+    opts: &ModelOptions,
+    stiffness: &MeshStiffness,
+) -> (Vec<f64>, Vec<f64>) {
+    let m = Lumped::new(&paper_pair(), op, &stiffness.mesh).unwrap();
+    let n = (sim.sample_rate / op.shaft_frequency).round() as usize;
+    let table = ExcitationTable::new(stiffness, m.mu, n, sim.phase_offset).unwrap();
+    let samples = sim.revolutions as usize * n;
+    let first_kept = (sim.revolutions - sim.kept_revolutions) as usize * n;
+    let z0 = m.initial_state(opts.initial_conditions, &table.half_steps[0]);
+    let (mut y1, mut fm) = (Vec::new(), Vec::new());
+    table.integrate(
+        samples,
+        1.0 / sim.sample_rate,
+        z0,
+        |z, e| m.rhs(z, e, opts.friction_load),
+        |k, z, e| {
+            if k >= first_kept {
+                y1.push(z[2]);
+                fm.push(m.mesh_force(z, e.kt));
+            }
+        },
+    );
+    (y1, fm)
+}
+
+fn options(load: FrictionLoad, ic: InitialConditions) -> ModelOptions {
+    ModelOptions {
+        friction_load: load,
+        initial_conditions: ic,
+        ..crate::experiment::paper().model
+    }
+}
+
+#[test]
+fn the_subsystem_kernel_records_the_numbers_of_the_twelve_state_model() {
+    let stiffness = cracked_stiffness();
+    let (op, sim) = (paper_op(), paper_sim());
+    for load in [FrictionLoad::Static, FrictionLoad::Dynamic] {
+        for ic in [InitialConditions::Zero, InitialConditions::Static] {
+            let opts = options(load, ic);
+            let r = simulate(&paper_pair(), &op, &sim, &opts, &stiffness).unwrap();
+            let (y1, fm) = twelve_state_record(&op, &sim, &opts, &stiffness);
+            assert!(r.y1 == y1, "{load:?} {ic:?}: y1 differs");
+            assert!(r.mesh_force == fm, "{load:?} {ic:?}: F_m differs");
+        }
+    }
+}
+
+/// Inputs of a batch: varied stiffness, torque, friction, speed (another step count), options,
+/// and one invalid case.
+struct BatchInputs {
+    pair: PairParams,
+    ops: Vec<OperatingParams>,
+    sims: Vec<SimulationParams>,
+    opts: Vec<ModelOptions>,
+    stiffness: Vec<MeshStiffness>,
+}
+
+fn batch_inputs() -> BatchInputs {
+    let mesh = paper_mesh();
+    let healthy = Arc::new(healthy_like(&mesh, 1.0));
+    let mut stiffness = vec![MeshStiffness {
+        mesh: mesh.clone(),
+        pairs: vec![healthy.clone(); 25],
+    }];
+    for (tooth, scale) in [(0, 0.7), (3, 0.85), (11, 0.95), (24, 0.6), (7, 0.9)] {
+        let mut pairs = vec![healthy.clone(); 25];
+        pairs[tooth] = Arc::new(healthy_like(&mesh, scale));
+        stiffness.push(MeshStiffness {
+            mesh: mesh.clone(),
+            pairs,
+        });
+    }
+    stiffness.push(cracked_stiffness());
+    let count = 11;
+    let ops = (0..count)
+        .map(|i| {
+            let mut op = paper_op();
+            op.input_torque = 50.0 + 7.0 * i as f64;
+            op.load_torque = op.input_torque * 2.0;
+            op.friction_coefficient = 0.02 * (i % 4) as f64;
+            if i == 9 {
+                op.shaft_frequency = 50.0; // 8000 samples per revolution: another lane group
+            }
+            if i == 4 {
+                op.mesh_damping = -1.0; // invalid: an error in its slot
+            }
+            op
+        })
+        .collect();
+    let sims = (0..count)
+        .map(|i| SimulationParams {
+            phase_offset: if i % 2 == 0 { 0.0 } else { 0.37 },
+            ..paper_sim()
+        })
+        .collect();
+    let opts = (0..count)
+        .map(|i| {
+            let load = if i % 3 == 2 {
+                FrictionLoad::Dynamic
+            } else {
+                FrictionLoad::Static
+            };
+            let ic = if i % 5 == 1 {
+                InitialConditions::Static
+            } else {
+                InitialConditions::Zero
+            };
+            options(load, ic)
+        })
+        .collect();
+    BatchInputs {
+        pair: paper_pair(),
+        ops,
+        sims,
+        opts,
+        stiffness,
+    }
+}
+
+impl BatchInputs {
+    fn cases(&self) -> Vec<Case<'_>> {
+        (0..self.ops.len())
+            .map(|i| Case {
+                pair: &self.pair,
+                op: &self.ops[i],
+                sim: &self.sims[i],
+                opts: &self.opts[i],
+                stiffness: &self.stiffness[i % self.stiffness.len()],
+            })
+            .collect()
+    }
+}
+
+#[test]
+fn a_batch_gives_exactly_the_single_case_results() {
+    let inputs = batch_inputs();
+    let cases = inputs.cases();
+    let batch = simulate_batch(&cases);
+    assert_eq!(batch.len(), cases.len());
+    for (i, (c, b)) in cases.iter().zip(&batch).enumerate() {
+        let single = simulate(c.pair, c.op, c.sim, c.opts, c.stiffness);
+        assert!(single == *b, "case {i} differs from its single-case run");
+    }
+    assert!(batch[4].is_err() && batch.iter().filter(|r| r.is_ok()).count() == 10);
+    assert_eq!(batch[9].as_ref().unwrap().samples_per_revolution, 8000);
+    // lane order does not matter
+    let reversed: Vec<Case<'_>> = cases.iter().rev().copied().collect();
+    let back: Vec<_> = simulate_batch(&reversed).into_iter().rev().collect();
+    assert!(back == batch);
+    assert!(simulate_batch(&[]).is_empty());
+}
+
+#[test]
+fn the_portable_lane_kernel_equals_the_dispatched_one() {
+    let inputs = batch_inputs();
+    let cases = inputs.cases();
+    for group in [[0, 1, 3, 6, 7, 10], [2, 5, 8, 2, 5, 8]] {
+        let p: Vec<Prepared> = group
+            .iter()
+            .map(|&i| Prepared::new(&cases[i]).unwrap())
+            .collect();
+        let lanes: [&Prepared; LANES] = std::array::from_fn(|l| &p[l.min(p.len() - 1)]);
+        let fastest = run_lanes(&lanes, LanePath::Fastest);
+        assert!(
+            fastest == run_lanes(&lanes, LanePath::Portable),
+            "{group:?}"
+        );
+    }
 }
