@@ -1,8 +1,9 @@
 //! One paper simulation (3 pinion revolutions at 400 kHz, friction, non-uniform per-tooth
-//! stiffness) and the eigen-solution of the linearised model.
+//! stiffness), a batch of `LANES` such simulations integrated side by side (divide by `LANES`
+//! for the amortised cost of one), and the eigen-solution of the linearised model.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use gearcrack::dynamics::{natural_frequencies, simulate};
+use gearcrack::dynamics::{Case, LANES, natural_frequencies, simulate, simulate_batch};
 use gearcrack::geometry::MeshGeometry;
 use gearcrack::params::*;
 use gearcrack::stiffness::{MeshStiffness, PairStiffnessTable};
@@ -47,6 +48,29 @@ fn bench(c: &mut Criterion) {
     let (pair, op, sim, opts, stiffness) = inputs();
     c.bench_function("simulate 3 rev at 400 kHz", |b| {
         b.iter(|| simulate(&pair, &op, &sim, &opts, black_box(&stiffness)).unwrap())
+    });
+    // LANES cases, each with another tooth weakened
+    let batch: Vec<MeshStiffness> = (0..LANES)
+        .map(|i| {
+            let mut s = stiffness.clone();
+            let weak = s.pairs[0].clone();
+            s.pairs[0] = s.pairs[1].clone();
+            s.pairs[i] = weak;
+            s
+        })
+        .collect();
+    let cases: Vec<Case<'_>> = batch
+        .iter()
+        .map(|s| Case {
+            pair: &pair,
+            op: &op,
+            sim: &sim,
+            opts: &opts,
+            stiffness: s,
+        })
+        .collect();
+    c.bench_function(&format!("simulate_batch of {LANES} cases"), |b| {
+        b.iter(|| simulate_batch(black_box(&cases)))
     });
     c.bench_function("natural frequencies", |b| {
         b.iter(|| natural_frequencies(&pair, &op, &stiffness.mesh, black_box(3.44e8)).unwrap())

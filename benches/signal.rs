@@ -7,8 +7,10 @@ use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use gearcrack::signal::indicators::{Indicator, indicators, percent_change, reference_indicators};
-use gearcrack::signal::noise::{NoiseSource, noisy_case, remove_mean};
-use gearcrack::signal::spectrum::{MinProminence, SpectrumAnalyzer};
+use gearcrack::signal::noise::{
+    HealthySignal, NoiseSource, noisy_case, noisy_case_into, remove_mean,
+};
+use gearcrack::signal::spectrum::{FftBuffers, MinProminence, Spectrum, SpectrumAnalyzer};
 
 const N: usize = 20_000;
 const FS: f64 = 400e3;
@@ -93,6 +95,46 @@ fn bench(c: &mut Criterion) {
                 acc += percent_change(Indicator::Thikat.get(&ir), ref_res.thikat).unwrap_or(0.0)
                     + Indicator::Ku.get(&io)
                     + so.amplitude[50]
+                    + peak.amplitude
+                    + count as f64
+                    + top.len() as f64;
+            }
+            black_box(acc)
+        })
+    });
+    // The same work with what is shared computed once (σ and RMS of the healthy signals) and
+    // every buffer reused from case to case, as the study's streaming analysis does.
+    c.bench_function("study_50_cases_reused_buffers", |b| {
+        let (mut original, mut residual) = (Vec::new(), Vec::new());
+        let (mut fft, mut so) = (FftBuffers::default(), Vec::new());
+        let mut sr = Spectrum {
+            n: N,
+            fs: FS,
+            amplitude: Vec::new(),
+        };
+        b.iter(|| {
+            let h = HealthySignal::new(&healthy, 20.0).unwrap();
+            noisy_case_into(&healthy, &h, 20.0, 2018, 0, &mut original, &mut residual).unwrap();
+            let ref_orig = reference_indicators(&original).unwrap();
+            let ref_res = reference_indicators(&residual).unwrap();
+            let mut acc = 0.0;
+            for (case, x) in signals.iter().enumerate() {
+                noisy_case_into(x, &h, 20.0, 2018, case as u32, &mut original, &mut residual)
+                    .unwrap();
+                let io = indicators(&original, ref_orig.rms).unwrap();
+                let ir = indicators(&residual, ref_res.rms).unwrap();
+                analyzer
+                    .amplitude_into(&original, &mut fft, &mut so)
+                    .unwrap();
+                analyzer
+                    .amplitude_into(&residual, &mut fft, &mut sr.amplitude)
+                    .unwrap();
+                let peak = sr.band_peak(0.0, 20_000.0).unwrap();
+                let count = sr.count_peaks(4000.0, 5000.0, MinProminence::RelativeToBandMax(0.1));
+                let top = sr.top_peaks(9500.0, 13_000.0, 10, MinProminence::Absolute(0.0));
+                acc += percent_change(Indicator::Thikat.get(&ir), ref_res.thikat).unwrap_or(0.0)
+                    + Indicator::Ku.get(&io)
+                    + so[50]
                     + peak.amplitude
                     + count as f64
                     + top.len() as f64;

@@ -17,6 +17,12 @@ use std::ops::{Add, Mul, Sub};
 
 /// Number of states of the (y1, y2, q) subsystem: (y1, y2, q, ẏ1, ẏ2, q̇).
 pub(crate) const REDUCED: usize = 6;
+const Y1: usize = 0;
+const Y2: usize = 1;
+const Q: usize = 2;
+const VY1: usize = 3;
+const VY2: usize = 4;
+const VQ: usize = 5;
 
 /// The arithmetic the kernel needs: one number, or several independent ones in lanes.
 pub(crate) trait Real:
@@ -249,8 +255,8 @@ impl DynamicForcing<f64> {
 /// Mesh force F_m = K_T δ + C_T δ̇, δ = q − y1 + y2 (docs/model.md §4.4), subsystem state.
 #[inline(always)]
 pub(crate) fn mesh_force<T: Real>(c: &Coeffs<T>, z: &[T; REDUCED], kt: T) -> T {
-    let delta = z[2] - z[0] + z[1];
-    let ddelta = z[5] - z[3] + z[4];
+    let delta = z[Q] - z[Y1] + z[Y2];
+    let ddelta = z[VQ] - z[VY1] + z[VY2];
     kt * delta + c.ct * ddelta
 }
 
@@ -258,7 +264,7 @@ pub(crate) fn mesh_force<T: Real>(c: &Coeffs<T>, z: &[T; REDUCED], kt: T) -> T {
 /// operations as the twelve-state [`Lumped::rhs`].
 #[inline(always)]
 fn rhs<T: Real, F: Forcing<T>>(c: &Coeffs<T>, z: &[T; REDUCED], e: &F) -> [T; REDUCED] {
-    let [y1, y2, _q, vy1, vy2, vq] = *z;
+    let (y1, y2, vy1, vy2, vq) = (z[Y1], z[Y2], z[VY1], z[VY2], z[VQ]);
     let fm = mesh_force(c, z, e.kt());
     let ay1 = (c.neg_kb * y1 - c.cb * vy1 + fm) * c.inv_m1; // (17)
     let ay2 = (c.neg_kb * y2 - c.cb * vy2 - fm) * c.inv_m2; // (18) corrected
@@ -310,15 +316,16 @@ pub(crate) fn integrate<T: Real, E, const D: usize>(
 /// What a run of the kernel records of one case: y1 and F_m at the kept samples, the extremes
 /// of F_m in recording order, and whether every y1 is finite.
 pub(crate) struct Record<'a> {
-    pub y1: &'a mut [f64],
-    pub mesh_force: &'a mut [f64],
+    pub y1: &'a mut Vec<f64>,
+    pub mesh_force: &'a mut Vec<f64>,
     pub mesh_force_min: f64,
     pub mesh_force_max: f64,
     pub finite: bool,
 }
 
 impl<'a> Record<'a> {
-    pub fn new(y1: &'a mut [f64], mesh_force: &'a mut [f64]) -> Self {
+    /// Records into `y1` and `mesh_force` (appended).
+    pub fn new(y1: &'a mut Vec<f64>, mesh_force: &'a mut Vec<f64>) -> Self {
         Self {
             y1,
             mesh_force,
@@ -328,11 +335,11 @@ impl<'a> Record<'a> {
         }
     }
 
-    /// Records kept sample `i`.
+    /// Records the next kept sample.
     #[inline(always)]
-    fn put(&mut self, i: usize, y1: f64, fm: f64) {
-        self.y1[i] = y1;
-        self.mesh_force[i] = fm;
+    fn put(&mut self, y1: f64, fm: f64) {
+        self.y1.push(y1);
+        self.mesh_force.push(fm);
         self.mesh_force_min = self.mesh_force_min.min(fm);
         self.mesh_force_max = self.mesh_force_max.max(fm);
         self.finite &= y1.is_finite();
@@ -365,7 +372,7 @@ pub(crate) fn run_single<F: Forcing<f64>>(
         #[inline(always)]
         |k, z, e| {
             if k >= s.first_kept {
-                out.put(k - s.first_kept, z[0], mesh_force(c, z, e.kt()));
+                out.put(z[Y1], mesh_force(c, z, e.kt()));
             }
         },
     );
@@ -412,10 +419,9 @@ fn run_lanes_in<V: Simd, F: Forcing<V>>(
         #[inline(always)]
         |k, z, e| {
             if k >= s.first_kept {
-                let i = k - s.first_kept;
-                let (y1, fm) = (z[0].store(), mesh_force(&c, z, e.kt()).store());
+                let (y1, fm) = (z[Y1].store(), mesh_force(&c, z, e.kt()).store());
                 for (l, o) in out.iter_mut().enumerate() {
-                    o.put(i, y1[l], fm[l]);
+                    o.put(y1[l], fm[l]);
                 }
             }
         },
@@ -581,7 +587,7 @@ mod x86 {
     }
 }
 
-/// The subsystem state (y1, y2, q, ẏ1, ẏ2, q̇) of a twelve-state production state.
+/// The subsystem state of a twelve-state production state.
 pub(crate) fn reduce(z: &super::model::State) -> [f64; REDUCED] {
     [z[2], z[3], z[4], z[8], z[9], z[10]]
 }

@@ -27,7 +27,7 @@ pub use modes::{MIN_SAMPLES_PER_PERIOD, Mode, ModeKind, check_sampling, natural_
 use crate::params::{FrictionLoad, ModelOptions, OperatingParams, PairParams, SimulationParams};
 use crate::stiffness::MeshStiffness;
 use kernel::{Coeffs, DynamicForcing, LanePath, Lanes, REDUCED, Schedule, StaticForcing};
-use model::{ExcitationTable, Lumped, require};
+use model::{Lumped, TableStats, require, tabulate};
 use serde::Serialize;
 
 /// Why a simulation cannot be run. Messages name the YAML field and the violated bound.
@@ -188,16 +188,12 @@ pub fn simulate(
         stiffness,
     })?;
     let kept = p.schedule.samples - p.schedule.first_kept;
-    let (mut y1, mut mesh_force) = (vec![0.0; kept], vec![0.0; kept]);
+    let (mut y1, mut mesh_force) = (Vec::with_capacity(kept), Vec::with_capacity(kept));
     let mut out = kernel::Record::new(&mut y1, &mut mesh_force);
     let c = &p.coeffs;
-    match p.load {
-        FrictionLoad::Static => {
-            kernel::run_single(c, &p.static_forcing(), p.schedule, p.z0, &mut out)
-        }
-        FrictionLoad::Dynamic => {
-            kernel::run_single(c, &p.dynamic_forcing(), p.schedule, p.z0, &mut out)
-        }
+    match &p.forcing {
+        Forcings::Static(t) => kernel::run_single(c, t, p.schedule, p.z0, &mut out),
+        Forcings::Dynamic(t) => kernel::run_single(c, t, p.schedule, p.z0, &mut out),
     }
     let extremes = Extremes::of(&out);
     p.finish(y1, mesh_force, extremes)
@@ -285,7 +281,7 @@ fn run_lanes(lanes: &[&Prepared; LANES], path: LanePath) -> Vec<(Vec<f64>, Vec<f
     let s = lanes[0].schedule;
     let kept = s.samples - s.first_kept;
     let mut bufs: Vec<(Vec<f64>, Vec<f64>)> = (0..LANES)
-        .map(|_| (vec![0.0; kept], vec![0.0; kept]))
+        .map(|_| (Vec::with_capacity(kept), Vec::with_capacity(kept)))
         .collect();
     let mut out: [kernel::Record<'_>; LANES] = {
         let mut it = bufs.iter_mut();
@@ -296,29 +292,31 @@ fn run_lanes(lanes: &[&Prepared; LANES], path: LanePath) -> Vec<(Vec<f64>, Vec<f
     };
     let c = Coeffs::lanes(&lanes.map(|p| p.coeffs));
     let z0: [Lanes<LANES>; REDUCED] = std::array::from_fn(|i| Lanes::gather(lanes, |p| p.z0[i]));
-    let len = lanes[0].table.half_steps.len();
+    let len = lanes[0].stats.len;
     match lanes[0].load {
         FrictionLoad::Static => {
+            let t = lanes.map(|p| match &p.forcing {
+                Forcings::Static(t) => &t[..],
+                Forcings::Dynamic(_) => unreachable!("lane groups share the friction load"),
+            });
             let table: Vec<StaticForcing<Lanes<LANES>>> = (0..len)
-                .map(|j| {
-                    let e = lanes.map(|p| p.static_entry(j));
-                    StaticForcing {
-                        kt: Lanes::gather(&e, |e| e.kt),
-                        drive: Lanes::gather(&e, |e| e.drive),
-                    }
+                .map(|j| StaticForcing {
+                    kt: Lanes::gather(&t, |t| t[j].kt),
+                    drive: Lanes::gather(&t, |t| t[j].drive),
                 })
                 .collect();
             kernel::run_lanes(&c, &table, s, &z0, &mut out, path);
         }
         FrictionLoad::Dynamic => {
+            let t = lanes.map(|p| match &p.forcing {
+                Forcings::Dynamic(t) => &t[..],
+                Forcings::Static(_) => unreachable!("lane groups share the friction load"),
+            });
             let table: Vec<DynamicForcing<Lanes<LANES>>> = (0..len)
-                .map(|j| {
-                    let e = lanes.map(|p| DynamicForcing::new(&p.table.half_steps[j]));
-                    DynamicForcing {
-                        kt: Lanes::gather(&e, |e| e.kt),
-                        m1: Lanes::gather(&e, |e| e.m1),
-                        m2: Lanes::gather(&e, |e| e.m2),
-                    }
+                .map(|j| DynamicForcing {
+                    kt: Lanes::gather(&t, |t| t[j].kt),
+                    m1: Lanes::gather(&t, |t| t[j].m1),
+                    m2: Lanes::gather(&t, |t| t[j].m2),
                 })
                 .collect();
             kernel::run_lanes(&c, &table, s, &z0, &mut out, path);
@@ -331,16 +329,21 @@ fn run_lanes(lanes: &[&Prepared; LANES], path: LanePath) -> Vec<(Vec<f64>, Vec<f
         .collect()
 }
 
+/// The excitation table of one case in the form its friction load needs.
+enum Forcings {
+    Static(Vec<StaticForcing<f64>>),
+    Dynamic(Vec<DynamicForcing<f64>>),
+}
+
 /// One validated simulation, ready to integrate.
 struct Prepared {
-    model: Lumped,
     coeffs: Coeffs<f64>,
     load: FrictionLoad,
     schedule: Schedule,
     samples_per_revolution: usize,
     sample_rate: f64,
-    table: ExcitationTable,
-    kt_max: f64,
+    forcing: Forcings,
+    stats: TableStats,
     /// Initial state of the (y1, y2, q) subsystem.
     z0: [f64; REDUCED],
 }
@@ -361,16 +364,30 @@ impl Prepared {
         check_sample_rate(sim)?;
         check_revolutions(sim)?;
         let n = samples_per_revolution(sim, op)?;
-        let table = ExcitationTable::new(stiffness, model.mu, n, sim.phase_offset)?;
-        let kt_max = table.max_kt();
-        modes::check_sampling_lumped(&model, sim.sample_rate, kt_max)?;
+        let coeffs = Coeffs::of(&model);
+        let (mu, phase) = (model.mu, sim.phase_offset);
+        let (forcing, stats) = match opts.friction_load {
+            FrictionLoad::Static => {
+                let mut t = Vec::with_capacity(2 * n);
+                let stats = tabulate(stiffness, mu, n, phase, |_, e| {
+                    t.push(StaticForcing::new(&coeffs, &model, e))
+                })?;
+                (Forcings::Static(t), stats)
+            }
+            FrictionLoad::Dynamic => {
+                let mut t = Vec::with_capacity(2 * n);
+                let stats = tabulate(stiffness, mu, n, phase, |_, e| {
+                    t.push(DynamicForcing::new(e))
+                })?;
+                (Forcings::Dynamic(t), stats)
+            }
+        };
+        modes::check_sampling_lumped(&model, sim.sample_rate, stats.kt_max)?;
         let samples = sim.revolutions as usize * n;
         let first_kept = (sim.revolutions - sim.kept_revolutions) as usize * n;
-        let z0 =
-            kernel::reduce(&model.initial_state(opts.initial_conditions, &table.half_steps[0]));
+        let z0 = kernel::reduce(&model.initial_state(opts.initial_conditions, &stats.first));
         Ok(Self {
-            coeffs: Coeffs::of(&model),
-            model,
+            coeffs,
             load: opts.friction_load,
             schedule: Schedule {
                 samples,
@@ -379,8 +396,8 @@ impl Prepared {
             },
             samples_per_revolution: n,
             sample_rate: sim.sample_rate,
-            table,
-            kt_max,
+            forcing,
+            stats,
             z0,
         })
     }
@@ -392,29 +409,9 @@ impl Prepared {
             self.schedule.samples,
             self.schedule.first_kept,
             self.schedule.h.to_bits(),
-            self.table.half_steps.len(),
+            self.stats.len,
             self.load,
         )
-    }
-
-    fn static_forcing(&self) -> Vec<StaticForcing<f64>> {
-        (0..self.table.half_steps.len())
-            .map(|j| self.static_entry(j))
-            .collect()
-    }
-
-    /// Entry `j` of the static-load forcing table.
-    #[inline]
-    fn static_entry(&self, j: usize) -> StaticForcing<f64> {
-        StaticForcing::new(&self.coeffs, &self.model, &self.table.half_steps[j])
-    }
-
-    fn dynamic_forcing(&self) -> Vec<DynamicForcing<f64>> {
-        self.table
-            .half_steps
-            .iter()
-            .map(DynamicForcing::new)
-            .collect()
     }
 
     /// The response from the recorded y1 and F_m.
@@ -437,8 +434,8 @@ impl Prepared {
             mesh_force_min: x.mesh_force_min,
             mesh_force_max: x.mesh_force_max,
             contact_loss: x.mesh_force_min < 0.0,
-            mesh_stiffness_mean: self.table.mean_kt(),
-            mesh_stiffness_max: self.kt_max,
+            mesh_stiffness_mean: self.stats.kt_mean,
+            mesh_stiffness_max: self.stats.kt_max,
         })
     }
 }

@@ -277,63 +277,163 @@ fn half_step_angle(j: usize, samples_per_revolution: usize, phase_offset: f64) -
     TAU * (0.5 * j as f64 + phase_offset) / samples_per_revolution as f64
 }
 
+/// What [`tabulate`] reports of a table besides its entries.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct TableStats {
+    /// Number of entries 2N.
+    pub len: usize,
+    /// The excitation at t = 0 (entry 0).
+    pub first: Excitation,
+    /// Largest K_T over the entries (as [`ExcitationTable::max_kt`]).
+    pub kt_max: f64,
+    /// Mean K_T over the sample instants (as [`ExcitationTable::mean_kt`]).
+    pub kt_mean: f64,
+}
+
+/// Tabulates the excitation at the 2N half-step angles φ_j in order, handing each entry to
+/// `put(j, e)` (by the periodic construction when 2N is a multiple of the number of pinion
+/// teeth, else directly), and checks that every K_T is positive and finite.
+pub(crate) fn tabulate(
+    stiffness: &MeshStiffness,
+    mu: f64,
+    samples_per_revolution: usize,
+    phase_offset: f64,
+    mut put: impl FnMut(usize, &Excitation),
+) -> Result<TableStats, DynamicsError> {
+    let mut stats = TableStats {
+        len: 2 * samples_per_revolution,
+        first: Excitation::default(),
+        kt_max: 0.0,
+        kt_mean: 0.0,
+    };
+    let (mut sum, mut bad, mut j) = (0.0, None, 0usize);
+    let mut sink = |e: Excitation| {
+        if j == 0 {
+            stats.first = e;
+        }
+        if bad.is_none() && !(e.kt > 0.0 && e.kt.is_finite()) {
+            bad = Some((j, e.kt));
+        }
+        stats.kt_max = stats.kt_max.max(e.kt);
+        if j % 2 == 0 {
+            sum += e.kt;
+        }
+        put(j, &e);
+        j += 1;
+    };
+    if (2 * samples_per_revolution).is_multiple_of(stiffness.pairs.len()) {
+        ExcitationTable::periodic_into(
+            stiffness,
+            mu,
+            samples_per_revolution,
+            phase_offset,
+            &mut sink,
+        )
+    } else {
+        ExcitationTable::direct_into(
+            stiffness,
+            mu,
+            samples_per_revolution,
+            phase_offset,
+            &mut sink,
+        )
+    }
+    if let Some((j, kt)) = bad {
+        return Err(DynamicsError::Stiffness(format!(
+            "K_T = {} N/m at pinion angle {:.4}° is not positive and finite",
+            kt,
+            half_step_angle(j, samples_per_revolution, phase_offset).to_degrees()
+        )));
+    }
+    stats.kt_mean = sum / samples_per_revolution as f64;
+    Ok(stats)
+}
+
 impl ExcitationTable {
-    /// Tabulates the excitation at the 2N half-step angles φ_j, by [`ExcitationTable::periodic`]
-    /// when 2N is a multiple of the number of pinion teeth, else by [`ExcitationTable::direct`].
+    /// Tabulates the excitation at the 2N half-step angles φ_j ([`tabulate`]).
+    #[cfg(test)]
     pub fn new(
         stiffness: &MeshStiffness,
         mu: f64,
         samples_per_revolution: usize,
         phase_offset: f64,
     ) -> Result<Self, DynamicsError> {
-        let table = if (2 * samples_per_revolution).is_multiple_of(stiffness.pairs.len()) {
-            Self::periodic(stiffness, mu, samples_per_revolution, phase_offset)
-        } else {
-            Self::direct(stiffness, mu, samples_per_revolution, phase_offset)
-        };
-        if let Some((j, e)) = table
-            .half_steps
-            .iter()
-            .enumerate()
-            .find(|(_, e)| !(e.kt > 0.0 && e.kt.is_finite()))
-        {
-            return Err(DynamicsError::Stiffness(format!(
-                "K_T = {} N/m at pinion angle {:.4}° is not positive and finite",
-                e.kt,
-                half_step_angle(j, samples_per_revolution, phase_offset).to_degrees()
-            )));
-        }
-        Ok(table)
+        let mut half_steps = Vec::with_capacity(2 * samples_per_revolution);
+        tabulate(
+            stiffness,
+            mu,
+            samples_per_revolution,
+            phase_offset,
+            |_, e| half_steps.push(*e),
+        )?;
+        Ok(Self { half_steps })
     }
 
     /// Every φ_j evaluated through [`MeshStiffness::contacts`] and [`friction`].
+    #[cfg(test)]
     pub fn direct(
         stiffness: &MeshStiffness,
         mu: f64,
         samples_per_revolution: usize,
         phase_offset: f64,
     ) -> Self {
-        let half_steps = (0..2 * samples_per_revolution)
-            .map(|j| {
-                let phi = half_step_angle(j, samples_per_revolution, phase_offset);
-                let (pairs, count) = stiffness.contacts(phi);
-                let pairs = &pairs[..count];
-                excitation(pairs, friction(&stiffness.mesh, mu, 1.0, pairs))
-            })
-            .collect();
+        let mut half_steps = Vec::new();
+        Self::direct_into(
+            stiffness,
+            mu,
+            samples_per_revolution,
+            phase_offset,
+            &mut |e| half_steps.push(e),
+        );
         Self { half_steps }
+    }
+
+    /// [`ExcitationTable::direct`], entries handed to `put` in order.
+    fn direct_into(
+        stiffness: &MeshStiffness,
+        mu: f64,
+        samples_per_revolution: usize,
+        phase_offset: f64,
+        put: &mut impl FnMut(Excitation),
+    ) {
+        for j in 0..2 * samples_per_revolution {
+            let phi = half_step_angle(j, samples_per_revolution, phase_offset);
+            let (pairs, count) = stiffness.contacts(phi);
+            let pairs = &pairs[..count];
+            put(excitation(pairs, friction(&stiffness.mesh, mu, 1.0, pairs)));
+        }
     }
 
     /// The contact kinematics (positions, sliding signs, literal moment arms) evaluated on the
     /// first mesh period only, P = 2N/Z half steps, and reused with the tooth index shifted:
     /// at φ_j with j = mP + r the pairs are those of φ_r with tooth n → n + m (mod Z), because
     /// tooth n engages at n·2π/Z (spec §1.4). Needs 2N divisible by Z.
+    #[cfg(test)]
     pub fn periodic(
         stiffness: &MeshStiffness,
         mu: f64,
         samples_per_revolution: usize,
         phase_offset: f64,
     ) -> Self {
+        let mut half_steps = Vec::new();
+        Self::periodic_into(
+            stiffness,
+            mu,
+            samples_per_revolution,
+            phase_offset,
+            &mut |e| half_steps.push(e),
+        );
+        Self { half_steps }
+    }
+
+    /// [`ExcitationTable::periodic`], entries handed to `put` in order.
+    fn periodic_into(
+        stiffness: &MeshStiffness,
+        mu: f64,
+        samples_per_revolution: usize,
+        phase_offset: f64,
+        put: &mut impl FnMut(Excitation),
+    ) {
         let mesh = &stiffness.mesh;
         let teeth = stiffness.pairs.len();
         let period = 2 * samples_per_revolution / teeth;
@@ -373,7 +473,6 @@ impl ExcitationTable {
                     .collect()
             })
             .collect();
-        let mut half_steps = Vec::with_capacity(2 * samples_per_revolution);
         for shift in 0..teeth {
             for (r, (c, arms)) in kinematics.iter().enumerate() {
                 let mut pairs = [PairContact {
@@ -388,18 +487,19 @@ impl ExcitationTable {
                     *p = PairContact { tooth, s, k };
                 }
                 let pairs = &pairs[..c.len()];
-                half_steps.push(excitation(pairs, friction_with_arms(mu, 1.0, pairs, arms)));
+                put(excitation(pairs, friction_with_arms(mu, 1.0, pairs, arms)));
             }
         }
-        Self { half_steps }
     }
 
     /// Largest K_T over the revolution.
+    #[cfg(test)]
     pub fn max_kt(&self) -> f64 {
         self.half_steps.iter().map(|e| e.kt).fold(0.0, f64::max)
     }
 
     /// Mean K_T over the sample instants of one revolution.
+    #[cfg(test)]
     pub fn mean_kt(&self) -> f64 {
         let n = self.half_steps.len() / 2;
         self.half_steps.iter().step_by(2).map(|e| e.kt).sum::<f64>() / n as f64

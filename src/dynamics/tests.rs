@@ -286,6 +286,12 @@ fn excitation_is_evaluated_at_the_nominal_angle_with_friction_per_unit_load() {
         let fr = friction(&stiffness.mesh, 0.06, 2.0, &c[..count]);
         assert!((2.0 * d.f1 - fr.f1).abs() < 1e-15 && (2.0 * d.m1 - fr.m1).abs() < 1e-17);
     }
+    // the streamed statistics are those of the collected table
+    let stats = super::model::tabulate(&stiffness, 0.06, n, offset, |_, _| {}).unwrap();
+    assert_eq!(stats.len, 2 * n);
+    assert_eq!(stats.first, table.half_steps[0]);
+    assert_eq!(stats.kt_max, table.max_kt());
+    assert_eq!(stats.kt_mean, table.mean_kt());
     // the direct construction serves pinions whose teeth do not divide 2N
     let odd = ExcitationTable::new(&stiffness, 0.06, 10_001, offset).unwrap();
     assert_eq!(

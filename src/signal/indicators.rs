@@ -262,16 +262,23 @@ impl Moments {
         if x.is_empty() {
             return Err(IndicatorError::Empty);
         }
-        if let Some((index, &value)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(IndicatorError::NonFiniteSample { index, value });
-        }
         let n = x.len() as f64;
         let (mut max, mut min, mut sum, mut sum_abs) = (f64::NEG_INFINITY, f64::INFINITY, 0.0, 0.0);
+        let mut finite = true;
         for &v in x {
+            finite &= v.is_finite();
             max = max.max(v);
             min = min.min(v);
             sum += v;
             sum_abs += v.abs();
+        }
+        if !finite {
+            let (index, &value) = x
+                .iter()
+                .enumerate()
+                .find(|(_, v)| !v.is_finite())
+                .expect("a sample is not finite");
+            return Err(IndicatorError::NonFiniteSample { index, value });
         }
         if max == min {
             return Err(IndicatorError::ZeroRms);

@@ -164,6 +164,101 @@ pub struct NoisyCase {
     pub sigma_healthy: f64,
 }
 
+/// The healthy signal of a sweep with the σ of its noise n₂ (spec §4.8), computed once and
+/// shared by every case whose residual subtracts it.
+#[derive(Debug, Clone, Copy)]
+pub struct HealthySignal<'a> {
+    x: &'a [f64],
+    sigma: f64,
+}
+
+impl<'a> HealthySignal<'a> {
+    /// `x_healthy` and σ at `snr_db` relative to its AC power ([`noise_sigma`]).
+    pub fn new(x_healthy: &'a [f64], snr_db: f64) -> Result<Self, NoiseError> {
+        Ok(Self {
+            x: x_healthy,
+            sigma: noise_sigma(x_healthy, snr_db)?,
+        })
+    }
+
+    /// The clean healthy signal.
+    pub fn signal(&self) -> &'a [f64] {
+        self.x
+    }
+
+    /// σ of n₂.
+    pub fn sigma(&self) -> f64 {
+        self.sigma
+    }
+}
+
+/// The seed, streams and noise levels of one case's noisy signals (spec §4.8).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NoiseInfo {
+    /// The seed of both streams.
+    pub seed: u64,
+    /// Stream of n₁ = stream_id(case, REALISATION_CASE).
+    pub stream_case: u64,
+    /// Stream of n₂ = stream_id(case, REALISATION_HEALTHY).
+    pub stream_healthy: u64,
+    /// σ of n₁ (signal unit).
+    pub sigma_case: f64,
+    /// σ of n₂ (signal unit).
+    pub sigma_healthy: f64,
+}
+
+/// [`noisy_case`] into reused buffers: `original` and `residual` are overwritten (their
+/// capacity is kept), σ of the healthy signal comes precomputed with `healthy`. Same numbers
+/// as [`noisy_case`]: n₁ and n₂ are drawn in sample order from their own streams, one deviate
+/// per sample each, and the residual is (x + n₁) − (x_h + n₂) sample by sample.
+pub fn noisy_case_into(
+    x_case: &[f64],
+    healthy: &HealthySignal<'_>,
+    snr_db: f64,
+    seed: u64,
+    case_index: u32,
+    original: &mut Vec<f64>,
+    residual: &mut Vec<f64>,
+) -> Result<NoiseInfo, NoiseError> {
+    check_lengths(x_case, healthy.x)?;
+    let sigma_case = noise_sigma(x_case, snr_db)?;
+    Ok(draw_case(
+        x_case, sigma_case, healthy, seed, case_index, original, residual,
+    ))
+}
+
+/// The noisy original and residual of a case whose σ are known (see [`noisy_case_into`]).
+fn draw_case(
+    x_case: &[f64],
+    sigma_case: f64,
+    healthy: &HealthySignal<'_>,
+    seed: u64,
+    case_index: u32,
+    original: &mut Vec<f64>,
+    residual: &mut Vec<f64>,
+) -> NoiseInfo {
+    let (x_healthy, sigma_healthy) = (healthy.x, healthy.sigma);
+    let mut n1 = NoiseSource::for_case(seed, case_index, REALISATION_CASE);
+    let mut n2 = NoiseSource::for_case(seed, case_index, REALISATION_HEALTHY);
+    original.clear();
+    residual.clear();
+    original.reserve(x_case.len());
+    residual.reserve(x_case.len());
+    for (&v, &h) in x_case.iter().zip(x_healthy) {
+        let o = v + sigma_case * n1.standard_normal();
+        let hn = h + sigma_healthy * n2.standard_normal();
+        original.push(o);
+        residual.push(o - hn);
+    }
+    NoiseInfo {
+        seed,
+        stream_case: n1.stream(),
+        stream_healthy: n2.stream(),
+        sigma_case,
+        sigma_healthy,
+    }
+}
+
 /// Noisy original and paper residual of case `case_index` (spec §4.8): n₁ on stream
 /// `stream_id(case, 0)` added to `x_case`, n₂ on stream `stream_id(case, 1)` added to
 /// `x_healthy`, both at `snr_db` relative to their own signal's AC power. For the healthy case
@@ -177,21 +272,26 @@ pub fn noisy_case(
     case_index: u32,
 ) -> Result<NoisyCase, NoiseError> {
     check_lengths(x_case, x_healthy)?;
-    let mut n1 = NoiseSource::for_case(seed, case_index, REALISATION_CASE);
-    let mut n2 = NoiseSource::for_case(seed, case_index, REALISATION_HEALTHY);
     let sigma_case = noise_sigma(x_case, snr_db)?;
-    let sigma_healthy = noise_sigma(x_healthy, snr_db)?;
-    let original = add_awgn(x_case, snr_db, &mut n1)?;
-    let healthy = add_awgn(x_healthy, snr_db, &mut n2)?;
-    let residual = original.iter().zip(&healthy).map(|(f, h)| f - h).collect();
+    let healthy = HealthySignal::new(x_healthy, snr_db)?;
+    let (mut original, mut residual) = (Vec::new(), Vec::new());
+    let info = draw_case(
+        x_case,
+        sigma_case,
+        &healthy,
+        seed,
+        case_index,
+        &mut original,
+        &mut residual,
+    );
     Ok(NoisyCase {
         original,
         residual,
         seed,
-        stream_case: n1.stream(),
-        stream_healthy: n2.stream(),
-        sigma_case,
-        sigma_healthy,
+        stream_case: info.stream_case,
+        stream_healthy: info.stream_healthy,
+        sigma_case: info.sigma_case,
+        sigma_healthy: info.sigma_healthy,
     })
 }
 
@@ -392,6 +492,43 @@ mod tests {
             .sqrt();
         let expected = (case.sigma_case.powi(2) + case.sigma_healthy.powi(2)).sqrt();
         assert!((rms_noise / expected - 1.0).abs() < 4.0 * (0.5 / 2000f64).sqrt());
+    }
+
+    #[test]
+    fn noisy_case_into_reused_buffers_matches_noisy_case() {
+        let xh = clean(3000);
+        let healthy = HealthySignal::new(&xh, 20.0).unwrap();
+        assert_eq!(healthy.sigma(), noise_sigma(&xh, 20.0).unwrap());
+        // buffers left over from a longer, different case must not leak into the next one
+        let (mut original, mut residual) = (vec![7.0; 5000], vec![-7.0; 5000]);
+        for case in 0..3u32 {
+            let xf: Vec<f64> = xh.iter().map(|v| v * (1.0 + 0.1 * case as f64)).collect();
+            let info = noisy_case_into(&xf, &healthy, 20.0, 5, case, &mut original, &mut residual)
+                .unwrap();
+            let want = noisy_case(&xf, &xh, 20.0, 5, case).unwrap();
+            assert_eq!(original, want.original);
+            assert_eq!(residual, want.residual);
+            assert_eq!(
+                (info.seed, info.stream_case, info.stream_healthy),
+                (want.seed, want.stream_case, want.stream_healthy)
+            );
+            assert_eq!(
+                (info.sigma_case, info.sigma_healthy),
+                (want.sigma_case, want.sigma_healthy)
+            );
+        }
+        assert!(matches!(
+            noisy_case_into(
+                &xh[..10],
+                &healthy,
+                20.0,
+                5,
+                0,
+                &mut original,
+                &mut residual
+            ),
+            Err(NoiseError::LengthMismatch { .. })
+        ));
     }
 
     #[test]

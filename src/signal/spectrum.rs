@@ -100,6 +100,24 @@ impl SpectrumAnalyzer {
     /// Single-sided amplitude spectrum of `x` (spec §5.2, pitfall P4): A_k = 2|X_k|/N, DC and
     /// Nyquist not doubled (module documentation). Same unit as `x`.
     pub fn amplitude(&self, x: &[f64]) -> Result<Spectrum, SpectrumError> {
+        let mut amplitude = Vec::new();
+        self.amplitude_into(x, &mut FftBuffers::default(), &mut amplitude)?;
+        Ok(Spectrum {
+            n: self.n,
+            fs: self.fs,
+            amplitude,
+        })
+    }
+
+    /// [`amplitude`](SpectrumAnalyzer::amplitude) into reused buffers: the FFT works in
+    /// `buffers` (one per thread) and the ⌊N/2⌋ + 1 amplitudes overwrite `amplitude`. Same
+    /// numbers as [`amplitude`](SpectrumAnalyzer::amplitude).
+    pub fn amplitude_into(
+        &self,
+        x: &[f64],
+        buffers: &mut FftBuffers,
+        amplitude: &mut Vec<f64>,
+    ) -> Result<(), SpectrumError> {
         if x.len() != self.n {
             return Err(SpectrumError::LengthMismatch {
                 planned: self.n,
@@ -109,29 +127,28 @@ impl SpectrumAnalyzer {
         if let Some((index, &value)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
             return Err(SpectrumError::NonFiniteSample { index, value });
         }
-        let mut buf: Vec<Complex<f64>> = x.iter().map(|&v| Complex::new(v, 0.0)).collect();
-        let mut scratch = vec![Complex::new(0.0, 0.0); self.fft.get_inplace_scratch_len()];
-        self.fft.process_with_scratch(&mut buf, &mut scratch);
+        let FftBuffers { buf, scratch } = buffers;
+        buf.clear();
+        buf.extend(x.iter().map(|&v| Complex::new(v, 0.0)));
+        scratch.resize(self.fft.get_inplace_scratch_len(), Complex::new(0.0, 0.0));
+        self.fft.process_with_scratch(buf, scratch);
         let n = self.n as f64;
-        let nyquist = if self.n.is_multiple_of(2) {
-            Some(self.n / 2)
-        } else {
-            None
-        };
-        let amplitude = buf[..self.n_bins()]
-            .iter()
-            .enumerate()
-            .map(|(k, c)| {
-                let single = k == 0 || Some(k) == nyquist;
-                c.norm() * if single { 1.0 } else { 2.0 } / n
-            })
-            .collect();
-        Ok(Spectrum {
-            n: self.n,
-            fs: self.fs,
-            amplitude,
-        })
+        let last = self.n_bins() - 1;
+        let nyquist_single = self.n.is_multiple_of(2);
+        amplitude.clear();
+        amplitude.extend(buf[..=last].iter().enumerate().map(|(k, c)| {
+            let single = k == 0 || (nyquist_single && k == last);
+            c.norm() * if single { 1.0 } else { 2.0 } / n
+        }));
+        Ok(())
     }
+}
+
+/// Working memory of [`SpectrumAnalyzer::amplitude_into`], reused from one call to the next.
+#[derive(Debug, Clone, Default)]
+pub struct FftBuffers {
+    buf: Vec<Complex<f64>>,
+    scratch: Vec<Complex<f64>>,
 }
 
 fn bin_frequency(k: usize, n: usize, fs: f64) -> f64 {
@@ -762,6 +779,25 @@ mod tests {
         assert_eq!(two.amplitude, vec![0.0, 1.0]);
         assert!(two.peaks(0.0, 1.0, MinProminence::Absolute(0.0)).is_empty());
         assert!(find_peaks(&[], 0.0).is_empty());
+    }
+
+    #[test]
+    fn amplitude_into_reused_buffers_matches_amplitude() {
+        let mut buffers = FftBuffers::default();
+        let mut out = vec![1.0; 3];
+        for n in [N, 5, 8] {
+            let an = SpectrumAnalyzer::new(n, FS).unwrap();
+            for phase in [0.3, 1.7] {
+                let x = sines(n, &[(1, 1.0, phase), (2 % n, 0.25, 0.0)]);
+                an.amplitude_into(&x, &mut buffers, &mut out).unwrap();
+                assert_eq!(out, an.amplitude(&x).unwrap().amplitude, "n = {n}");
+            }
+        }
+        let an = SpectrumAnalyzer::new(8, 8.0).unwrap();
+        assert!(
+            an.amplitude_into(&[0.0; 7], &mut buffers, &mut out)
+                .is_err()
+        );
     }
 
     #[test]
