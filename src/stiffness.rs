@@ -798,6 +798,13 @@ impl PairValidity {
 
     /// One sentence per raised flag, with the values and the valid range; empty when clean.
     pub fn warnings(&self) -> Vec<String> {
+        let mut out = self.foundation_warnings();
+        out.extend(self.contact_warnings());
+        out
+    }
+
+    /// The flags of the Sainsot fit range (relevant where stiffness is computed).
+    pub fn foundation_warnings(&self) -> Vec<String> {
         let mut out = Vec::new();
         for (name, f) in [("pinion", &self.pinion), ("gear", &self.gear)] {
             if !f.h_fi_in_range {
@@ -819,6 +826,12 @@ impl PairValidity {
                 ));
             }
         }
+        out
+    }
+
+    /// The flag of the contact ratio.
+    pub fn contact_warnings(&self) -> Vec<String> {
+        let mut out = Vec::new();
         if !self.contact_ratio_in_range() {
             out.push(format!(
                 "contact ratio {:.4} lies outside [1, 2), the range of one or two pairs in contact (docs/model.md §1.3)",

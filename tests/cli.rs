@@ -191,16 +191,106 @@ fn bad_input_gives_one_located_message_with_a_hint() {
     // too few teeth, and a contact ratio of 2 or more
     let e = rejected(
         &GOOD.replace("title: t", "title: t\ngear_pair:\n  pinion:\n    teeth: 12"),
-        "gear_pair.pinion",
+        "gear_pair.pinion.teeth",
         4,
     );
-    assert!(e.contains("too few"), "{e}");
+    assert!(
+        e.contains("too few") && e.contains("at least 18") && e.contains("rack_generated"),
+        "{e}"
+    );
+    // profile shift: out of its range, and a pointed tip
+    let e = rejected(
+        &GOOD.replace(
+            "title: t",
+            "title: t\ngear_pair:\n  pinion:\n    profile_shift_coefficient: 1.6",
+        ),
+        "gear_pair.pinion.profile_shift_coefficient",
+        4,
+    );
+    assert!(e.contains("[-1, 1.5]"), "{e}");
+    let e = rejected(
+        &GOOD.replace(
+            "title: t",
+            "title: t\ngear_pair:\n  pinion:\n    teeth: 12\n    profile_shift_coefficient: 0.8",
+        ),
+        "gear_pair.pinion.profile_shift_coefficient",
+        5,
+    );
+    assert!(e.contains("pointed") && e.contains("0.2 m"), "{e}");
     let e = rejected(
         &GOOD.replace("title: t", "title: t\ngear_pair:\n  addendum_coefficient: 1.25\n  pinion: {teeth: 40}\n  gear: {teeth: 80}"),
         "gear_pair",
         3,
     );
     assert!(e.contains("contact ratio") && e.contains("≥ 2"), "{e}");
+}
+
+#[test]
+fn other_gear_pairs_are_accepted_and_flagged() {
+    let dir = tempfile::tempdir().unwrap();
+    let pair = |z1: u32, z2: u32, extra: &str| {
+        format!(
+            "title: t\nbase: base/paper.yaml\ngear_pair:\n  {extra}\n  pinion: {{teeth: {z1}}}\n  gear: {{teeth: {z2}}}\nsweeps:\n  - id: clp\n    single_crack: {{clp_percent: [0, 25]}}\noutputs:\n  - {{kind: mesh_stiffness, id: k, sweep: clp, cases: [0, 1]}}\n  - {{kind: iso_6336_stiffness, id: iso}}\n"
+        )
+    };
+    for (z1, z2, extra) in [
+        (25, 35, "module_mm: 2.0"),
+        (20, 40, "module_mm: 2.0"),
+        (31, 43, "module_mm: 2.5\n  face_width_mm: 25.0"),
+    ] {
+        let f = experiment_file(dir.path(), "p.yaml", &pair(z1, z2, extra));
+        let o = bin().arg("check").arg(&f).output().unwrap();
+        assert!(o.status.success(), "{z1}/{z2}: {}", stderr(&o));
+        assert!(!String::from_utf8_lossy(&o.stdout).contains("warning"));
+    }
+    // 19/30 at m = 3.2 mm: h_fi = 10, outside the Sainsot fit: a warning line, exit 0
+    let f = experiment_file(dir.path(), "p.yaml", &pair(19, 30, "module_mm: 3.2"));
+    let o = bin().arg("check").arg(&f).output().unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.lines().any(|l| l.starts_with("warning: ")
+            && l.contains("foundation ratio h_fi = r_f/r_int = 10.000")
+            && l.contains("1.4–7")),
+        "{out}"
+    );
+    // and the run carries it into results.json
+    let dest = dir.path().join("out");
+    let o = bin()
+        .arg("run")
+        .arg(&f)
+        .arg("--out")
+        .arg(&dest)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let json = std::fs::read_to_string(dest.join("results.json")).unwrap();
+    assert!(
+        json.contains("h_fi = r_f/r_int = 10.000"),
+        "flag in results.json"
+    );
+    let html = std::fs::read_to_string(dest.join("index.html")).unwrap();
+    assert!(
+        html.contains("h_fi = r_f/r_int = 10.000"),
+        "flag in the report"
+    );
+    assert!(
+        html.contains("model.root_fillet"),
+        "the report states the fillet"
+    );
+    // 12 teeth: refused with the circular fillet, modelled with the rack-cut one
+    let f = experiment_file(
+        dir.path(),
+        "p.yaml",
+        &pair(12, 30, "module_mm: 2.0")
+            .replace(
+                "title: t\n",
+                "title: t\nmodel: {root_fillet: rack_generated}\n",
+            )
+            .replace("{teeth: 12}", "{teeth: 12, backup_ratio: 0.5}"),
+    );
+    let o = bin().arg("check").arg(&f).output().unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
 }
 
 #[test]

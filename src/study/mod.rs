@@ -1,25 +1,33 @@
-//! Runs one experiment: the physics chain for every case, then its figures, tables and claims
-//! as plain results. Measurement (physics), analysis (here) and reporting (`report`) stay apart.
+//! Runs one experiment: a preflight of what it asks for ([`plan`], [`preflight`]), the analysis
+//! stage (the physics chain for every case and every analysis the outputs and claims need,
+//! [`data`]), then the figures, tables and claims as plain results, built from the analysed data
+//! only. Measurement (physics), analysis (here) and reporting (`report`) stay apart.
 
-pub mod claims;
-mod contact;
-pub mod data;
+mod claims;
+mod data;
+mod metric;
 mod outputs;
+mod plan;
+mod preflight;
 
-use crate::experiment::{Experiment, OutputKind};
+use crate::experiment::{self, Experiment, InputError};
 use crate::format;
 use crate::params::{
     AngleRatio, CrackModel, CrackOrientation, Elasticity, FrictionLoad, InitialConditions,
-    RootAngle, UncutSections,
+    RootAngle, RootFillet, UncutSections,
 };
-use crate::results::{Assumption, ExperimentResult, Flag, FlagLevel};
+use crate::results::{Assumption, ExperimentResult, Flag, FlagLevel, ParameterRow};
 use crate::units;
 use data::StudyData;
+use plan::Plan;
+use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 /// Why an experiment could not be computed.
 #[derive(Debug, thiserror::Error)]
 pub enum StudyError {
+    #[error("{0}")]
+    Input(#[from] InputError),
     #[error("stiffness: {0}")]
     Stiffness(#[from] crate::stiffness::StiffnessError),
     #[error("dynamics of case `{case}`: {source}")]
@@ -56,22 +64,34 @@ impl std::ops::AddAssign for Timings {
     }
 }
 
-/// Number of simulations an experiment runs (one per distinct crack state), for progress bars.
-pub fn simulation_count(exp: &Experiment) -> usize {
-    if !exp.needs_dynamics() {
-        return 0;
+/// Loads and validates experiment files, with the preflight of the physical models (the
+/// `check` command refuses what this refuses); ids must be unique.
+pub fn load_all(paths: &[PathBuf]) -> Result<Vec<Experiment>, InputError> {
+    let exps = experiment::load_all(paths)?;
+    for e in &exps {
+        Plan::new(e)?;
     }
-    data::DistinctStates::of(exp).first.len()
+    Ok(exps)
 }
 
-fn needs_stiffness(exp: &Experiment) -> bool {
-    !exp.sweeps.is_empty()
-        || exp.outputs.iter().any(|o| {
-            matches!(
-                o.kind,
-                OutputKind::ToothDrawing { .. } | OutputKind::StiffnessRatio { .. }
-            )
+/// As [`load_all`], with the validity warnings of each experiment (`gearcrack check` prints
+/// them; they never refuse).
+pub fn check_all(paths: &[PathBuf]) -> Result<Vec<(Experiment, Vec<String>)>, InputError> {
+    let exps = experiment::load_all(paths)?;
+    exps.into_iter()
+        .map(|e| {
+            let plan = Plan::new(&e)?;
+            Ok((e, plan.warnings))
         })
+        .collect()
+}
+
+/// Number of simulations an experiment runs (one per distinct crack state), for progress bars.
+pub fn simulation_count(exp: &Experiment) -> usize {
+    match Plan::new(exp) {
+        Ok(p) if p.needs.dynamics => data::DistinctStates::of(exp).first.len(),
+        _ => 0,
+    }
 }
 
 /// Computes an experiment; `tick` is called once per finished simulation.
@@ -79,11 +99,12 @@ pub fn run(
     exp: &Experiment,
     tick: &(dyn Fn() + Sync),
 ) -> Result<(ExperimentResult, Timings), StudyError> {
+    let plan = Plan::new(exp)?;
     let mut t = Timings::default();
     let start = Instant::now();
-    let mut data = StudyData::new(exp, needs_stiffness(exp))?;
+    let mut data = StudyData::new(exp, &plan.needs)?;
     t.stiffness = start.elapsed();
-    if exp.needs_dynamics() {
+    if plan.needs.dynamics {
         let start = Instant::now();
         data.simulate(tick)?;
         t.dynamics = start.elapsed();
@@ -91,17 +112,25 @@ pub fn run(
         data.analyse()?;
         t.signals = start.elapsed();
     }
+    // the outputs' own analysis steps, then the builds, which only read
+    let start = Instant::now();
+    let analysed = plan
+        .outputs
+        .iter()
+        .map(|o| o.analyse(&data))
+        .collect::<Result<Vec<_>, _>>()?;
+    t.signals += start.elapsed();
     let start = Instant::now();
     let mut figures = Vec::new();
     let mut tables = Vec::new();
-    for o in &exp.outputs {
-        let b = outputs::build(&mut data, o)?;
+    for (o, a) in plan.outputs.iter().zip(analysed) {
+        let b = o.build(&data, a)?;
         figures.extend(b.figures);
         tables.extend(b.tables);
     }
     t.outputs = start.elapsed();
     let start = Instant::now();
-    let claims = exp
+    let claims = plan
         .claims
         .iter()
         .map(|c| claims::evaluate(c, &data))
@@ -116,9 +145,17 @@ pub fn run(
             .file_name()
             .map(|n| format!("experiments/{}", n.to_string_lossy()))
             .unwrap_or_default(),
-        parameters: exp.parameters.clone(),
+        parameters: exp
+            .parameters
+            .iter()
+            .map(|p| ParameterRow {
+                field: p.field.clone(),
+                value: p.value.clone(),
+                origin: p.origin.clone(),
+            })
+            .collect(),
         assumptions: assumptions(exp),
-        flags: flags(&data),
+        flags: flags(&data, &plan.warnings),
         figures,
         tables,
         claims,
@@ -183,6 +220,30 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
             "Root half angle θ_f of the Sainsot fillet-foundation term: from the circular-fillet geometry, or the rack-cutter formula (spec §2.4, N12).",
         ),
         a(
+            "model.root_fillet",
+            match exp.pair.root_fillet {
+                RootFillet::Circular => "circular",
+                RootFillet::RackGenerated => "rack_generated",
+            },
+            &match exp.pair.root_fillet {
+                RootFillet::Circular => format!(
+                    "Circular root fillet of radius ρ_f (the paper's assumption): on a radial flank below the base circle while r_t < r_b (up to Z = {} here), else tangent to the involute itself (docs/model.md §1.2).",
+                    crate::geometry::max_teeth_with_radial_flank(
+                        exp.pair.module,
+                        exp.pair.pressure_angle,
+                        exp.pair.addendum_coefficient + exp.pair.clearance_coefficient,
+                        exp.pair.pinion.profile_shift,
+                        exp.pair.pinion.fillet_radius
+                    )
+                    .map_or("—".to_string(), |z| z.to_string())
+                ),
+                RootFillet::RackGenerated => format!(
+                    "Trochoid fillet cut by a rack of tip radius {} m, with undercut where it occurs (docs/model.md §1.2).",
+                    format::num(exp.pair.rack_tip_radius_coefficient)
+                ),
+            },
+        ),
+        a(
             "model.friction_load",
             match m.friction_load {
                 FrictionLoad::Static => "static",
@@ -209,7 +270,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
         a(
             "fixed",
             "—",
-            "Circular root fillet with a radial flank below the base circle (spec §1.2); potential-energy stiffness instead of the paper's SolidWorks FE study; Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (spec §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (spec §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
+            "Potential-energy stiffness instead of the paper's SolidWorks FE study; Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (spec §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (spec §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
         ),
         a(
             "simulation.seed",
@@ -237,10 +298,17 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
     ]
 }
 
-/// Validity remarks: beam-model limits of crack states (spec P12), contact loss (P13), noise.
-fn flags(d: &StudyData) -> Vec<Flag> {
+/// Validity remarks: the pair's model ranges (docs/model.md §8), beam-model limits of crack
+/// states (spec P12), contact loss (P13), noise.
+fn flags(d: &StudyData, pair_warnings: &[String]) -> Vec<Flag> {
     let exp = d.exp;
-    let mut out = Vec::new();
+    let mut out: Vec<Flag> = pair_warnings
+        .iter()
+        .map(|w| Flag {
+            level: FlagLevel::Warning,
+            message: format!("Model range (docs/model.md §8): {w}."),
+        })
+        .collect();
     if let Some(m) = &d.model {
         let mut lengths: Vec<f64> = exp
             .sweeps
