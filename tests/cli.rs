@@ -271,7 +271,7 @@ fn other_gear_pairs_are_accepted_and_flagged() {
     );
     let html = std::fs::read_to_string(dest.join("index.html")).unwrap();
     assert!(
-        html.contains("h_fi = r_f/r_int = 10.000"),
+        html.contains("h_fi = r_f&#x2f;r_int = 10.000"),
         "flag in the report"
     );
     assert!(
