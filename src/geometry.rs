@@ -407,22 +407,10 @@ impl FlankBase {
     fn crack_start(&self, seg: &ProfileSegment) -> Option<f64> {
         let (u0, u1) = seg.range();
         let g = |u: f64| Self::polar(seg.point(u)) - self.alpha2;
-        let (mut lo, mut hi) = (u0, u1);
-        if g(lo) * g(hi) > 0.0 {
+        if g(u0) * g(u1) > 0.0 {
             return None;
         }
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if mid == lo || mid == hi {
-                break;
-            }
-            if g(lo) * g(mid) <= 0.0 {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
-        let p = seg.point(0.5 * (lo + hi));
+        let p = seg.point(crate::numerics::bisect(g, u0, u1));
         Some(p[0].hypot(p[1]))
     }
 
@@ -558,19 +546,8 @@ impl FlankBase {
                     self.teeth
                 )));
             };
-            let (mut lo, mut hi) = (at(i), at(i + 1));
-            for _ in 0..200 {
-                let mid = 0.5 * (lo + hi);
-                if mid == lo || mid == hi {
-                    break;
-                }
-                if g(mid) <= 0.0 {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            (hi, involute_param(radius(hi)))
+            let b = crate::numerics::bisect(g, at(i), at(i + 1));
+            (b, involute_param(radius(b)))
         };
         let fillet = seg(b_end);
         let start = self.crack_start(&fillet);
