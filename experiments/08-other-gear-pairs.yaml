@@ -16,9 +16,6 @@ sweeps:
     single_crack: {tooth: 1, clp_percent: [0, 10, 25]}
 
 outputs:
-  - {kind: tooth_drawing, id: tooth, clp_percent: [0, 10, 25]}
-  - {kind: mesh_stiffness, id: tvms, sweep: clp, cases: [0, 1, 2]}
-  - {kind: stiffness_summary, id: stiffness-summary, sweeps: [clp]}
+  # The paper's pair's TVMS and residual indicators are experiments 02 and 03 (same cracks).
   - {kind: iso_6336_stiffness, id: iso-6336}
-  - {kind: dynamics_summary, id: mesh-force, sweeps: [clp]}
-  - {kind: indicator_trend, id: residual-trend, sweep: clp, signal: residual, quantity: percent_change}
+  - {kind: stiffness_summary, id: stiffness-summary, sweeps: [clp]}

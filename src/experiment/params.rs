@@ -1,11 +1,13 @@
 //! The parameter sections (`gear_pair`, `crack_path`, `operating`, `simulation`, `model`,
 //! `analysis`): field ranges and conversion to SI.
 
+use super::error::InputError;
+use super::locator::Locator;
 use super::raw::*;
-use super::read::Locator;
-use super::*;
+use super::types::*;
 use crate::params::{
-    CrackPathParams, GearParams, ISO53_RACK_TIP_RADIUS_COEFFICIENT, ModelOptions, RootFillet,
+    CrackPathParams, GearParams, ISO53_RACK_TIP_RADIUS_COEFFICIENT, ModelOptions, OperatingParams,
+    PairParams, RootFillet, SimulationParams,
 };
 use crate::units;
 

@@ -1,13 +1,13 @@
 //! `iso_6336_stiffness`: ISO 6336-1 method B single and mesh stiffness beside gearcrack's healthy
 //! pitch-point pair stiffness and mean mesh stiffness, per mm of face width.
 
-use super::{Built, Kind, Labels, Meta, table};
+use super::kind::{Built, Kind, Labels, Meta, table};
 use crate::experiment::{InputError, ItemCheck};
 use crate::iso6336::{self, IsoRow};
 use crate::results::Cell;
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 

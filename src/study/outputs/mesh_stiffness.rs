@@ -1,13 +1,13 @@
 //! `mesh_stiffness`: the mesh stiffness K_T of chosen cases over angle or time (paper Figs. 12,
 //! 16, 17).
 
-use super::{Built, Kind, Labels, Meta, figure, series};
+use super::kind::{Built, Kind, Labels, Meta, figure, series};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::results::{FigureKind, SeriesStyle};
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::{KT_SAMPLES, StudyData};
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 use std::f64::consts::PI;
@@ -74,7 +74,11 @@ impl Kind for MeshStiffness {
         n.stiffness = true;
     }
 
-    fn analyse(&self, _d: &StudyData) -> Result<(), StudyError> {
+    /// Samples K_T over a revolution for the shown cases (memoised in the analysed data).
+    fn analyse(&self, d: &StudyData) -> Result<(), StudyError> {
+        for &c in &self.cases {
+            d.stiffness[self.sweep][c].curve();
+        }
         Ok(())
     }
 
