@@ -103,9 +103,10 @@ pub struct RunSummary {
     pub seconds: f64,
 }
 
-/// Loads and validates experiment files (the `check` command).
-pub fn check(files: &[PathBuf]) -> Result<Vec<Experiment>, AppError> {
-    Ok(study::load_all(files)?)
+/// Loads and validates experiment files (the `check` command), with each experiment's validity
+/// warnings.
+pub fn check(files: &[PathBuf]) -> Result<Vec<(Experiment, Vec<String>)>, AppError> {
+    Ok(study::check_all(files)?)
 }
 
 /// Per-experiment and per-stage timings of a computation.

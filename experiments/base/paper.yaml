@@ -10,18 +10,21 @@ gear_pair:                       # paper Table 1
   face_width_mm: 20.0
   youngs_modulus_pa: 2.0e11
   poisson_ratio: 0.3
+  rack_tip_radius_coefficient: 0.38  # ρ_fP/m of the generating rack (ISO 53); used by model.root_fillet: rack_generated
   pinion:
     teeth: 25
     fillet_radius_mm: 0.4
     backup_ratio: 3.3            # bore radius = r_f − 3.3·h_t = 7.65 mm (spec §0.2)
     mass_kg: 0.3083              # Table 4
     inertia_kg_m2: 9.633e-5      # Table 4
+    profile_shift_coefficient: 0.0 # x: the paper's standard tooth (docs/model.md §0.2)
   gear:
     teeth: 30
     fillet_radius_mm: 0.4
     backup_ratio: 3.3            # assumed equal to the pinion's (spec §0.2, P16)
     mass_kg: 0.4439
     inertia_kg_m2: 1.998e-4
+    profile_shift_coefficient: 0.0
 
 crack_path:                      # paper Table 1, eq. (1)
   path_length_mm: 3.8            # PL: CL = CLP × 3.8 mm (Table 2, spec P21)
@@ -51,6 +54,7 @@ model:                           # the choices the spec marks [U]
   uncut_sections: reduced        # reduced | healthy, spec N3
   elasticity: plane_stress       # plane_stress | plane_strain, spec §2.6
   root_angle: geometric          # geometric | rack_cutter, spec §2.4, N12
+  root_fillet: circular          # circular (the paper's) | rack_generated (trochoid of the rack tip), docs/model.md §1.2
   friction_load: static          # static (eq. (8): μ·LSR·F_N) | dynamic (μ·LSR·F_m), spec P2
   angle_ratio: roll              # roll | polar, the AR of Fig. 11, spec §2.8
   initial_conditions: zero       # zero | static, spec §4.7

@@ -18,7 +18,7 @@ use crate::experiment::{self, Experiment, InputError};
 use crate::format;
 use crate::params::{
     AngleRatio, CrackModel, CrackOrientation, Elasticity, FrictionLoad, InitialConditions,
-    RootAngle, UncutSections,
+    RootAngle, RootFillet, UncutSections,
 };
 use crate::results::{Assumption, ExperimentResult, Flag, FlagLevel, ParameterRow};
 use crate::units;
@@ -61,6 +61,18 @@ pub fn load_all(paths: &[PathBuf]) -> Result<Vec<Experiment>, InputError> {
 /// Number of claims of the experiment's scorecard (a `values` item gives one per value).
 pub fn claim_count(exp: &Experiment) -> usize {
     claims::parse_all(exp).map(|c| c.len()).unwrap_or(0)
+}
+
+/// As [`load_all`], with the validity warnings of each experiment (`gearcrack check` prints
+/// them; they never refuse).
+pub fn check_all(paths: &[PathBuf]) -> Result<Vec<(Experiment, Vec<String>)>, InputError> {
+    let exps = experiment::load_all(paths)?;
+    exps.into_iter()
+        .map(|e| {
+            let plan = Plan::new(&e)?;
+            Ok((e, plan.warnings))
+        })
+        .collect()
 }
 
 /// Number of simulations an experiment runs (one per distinct crack state), for progress bars.
@@ -132,7 +144,7 @@ pub fn run(
             })
             .collect(),
         assumptions: assumptions(exp),
-        flags: flags(&data),
+        flags: flags(&data, &plan.warnings),
         figures,
         tables,
         claims,
@@ -198,6 +210,30 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
             "Root half angle θ_f of the Sainsot fillet-foundation term: from the circular-fillet geometry, or the rack-cutter formula (spec §2.4, N12).",
         ),
         a(
+            "model.root_fillet",
+            match exp.pair.root_fillet {
+                RootFillet::Circular => "circular",
+                RootFillet::RackGenerated => "rack_generated",
+            },
+            &match exp.pair.root_fillet {
+                RootFillet::Circular => format!(
+                    "Circular root fillet of radius ρ_f (the paper's assumption): on a radial flank below the base circle while r_t < r_b (up to Z = {} here), else tangent to the involute itself (docs/model.md §1.2).",
+                    crate::geometry::max_teeth_with_radial_flank(
+                        exp.pair.module,
+                        exp.pair.pressure_angle,
+                        exp.pair.addendum_coefficient + exp.pair.clearance_coefficient,
+                        exp.pair.pinion.profile_shift,
+                        exp.pair.pinion.fillet_radius
+                    )
+                    .map_or("—".to_string(), |z| z.to_string())
+                ),
+                RootFillet::RackGenerated => format!(
+                    "Trochoid fillet cut by a rack of tip radius {} m, with undercut where it occurs (docs/model.md §1.2).",
+                    format::num(exp.pair.rack_tip_radius_coefficient)
+                ),
+            },
+        ),
+        a(
             "model.friction_load",
             match m.friction_load {
                 FrictionLoad::Static => "static",
@@ -224,7 +260,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
         a(
             "fixed",
             "—",
-            "Circular root fillet with a radial flank below the base circle (spec §1.2); potential-energy stiffness instead of the paper's SolidWorks FE study; Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (spec §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (spec §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
+            "Potential-energy stiffness instead of the paper's SolidWorks FE study; Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (spec §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (spec §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
         ),
         a(
             "simulation.seed",
@@ -252,11 +288,17 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
     ]
 }
 
-/// Validity remarks: beam-model limits of crack states (docs/model.md P12), contact loss (P13),
-/// noise.
-fn flags(d: &StudyData) -> Vec<Flag> {
+/// Validity remarks: the pair's model ranges (docs/model.md §8), beam-model limits of crack
+/// states (docs/model.md P12), contact loss (P13), noise.
+fn flags(d: &StudyData, pair_warnings: &[String]) -> Vec<Flag> {
     let exp = d.exp;
-    let mut out = Vec::new();
+    let mut out: Vec<Flag> = pair_warnings
+        .iter()
+        .map(|w| Flag {
+            level: FlagLevel::Warning,
+            message: format!("Model range (docs/model.md §8): {w}."),
+        })
+        .collect();
     if let Some(m) = &d.model {
         let mut lengths: Vec<f64> = exp
             .sweeps
