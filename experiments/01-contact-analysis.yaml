@@ -6,7 +6,7 @@ description: |
   point. The contact ratio is the mean number of contact points over the revolution.
 
   The Fig. 5 study repeats the analysis for 27 pairs (pinion 20, 40, 60 teeth; gear ratios 1 to 9,
-  the spec's reading of "27 cases") and compares it with the textbook formula.
+  our reading of "27 cases", docs/model.md §1.6) and compares it with the textbook formula.
 base: base/paper.yaml
 
 outputs:

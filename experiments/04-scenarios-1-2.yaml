@@ -1,6 +1,6 @@
 title: "Several cracks of the same length: scenarios 1 and 2 (paper §5, Figs. 27–28, 41–44)"
 description: |
-  Scenario 1 puts a 30 % crack on 1 to 7 non-consecutive pinion teeth (#1, #3, #5, …; the spec's
+  Scenario 1 puts a 30 % crack on 1 to 7 non-consecutive pinion teeth (#1, #3, #5, …; our
   reading of "nonconsecutive"); scenario 2 on 1 to 7 consecutive teeth (#1, #2, #3, …). Case 0 of
   each is the healthy pinion, the reference of the residual and of every percentage change.
 base: base/paper.yaml

@@ -195,4 +195,22 @@ pub struct Claim {
     /// What we measured, with the evidence.
     pub observed: String,
     pub verdict: Verdict,
+    /// Set when the paper prints a number that this claim compares: both numbers in display
+    /// units. Claims without one are the paper's conclusions (trends, rankings, counts).
+    pub number: Option<ClaimNumber>,
+}
+
+/// A number the paper prints beside ours.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClaimNumber {
+    /// What is compared, as labelled in the figures ("RMS", "contact ratio").
+    pub quantity: String,
+    pub paper: f64,
+    pub ours: f64,
+    /// Display unit of both numbers ("µm", "" for ratios).
+    pub unit: String,
+    /// (ours − paper) / |paper|, in percent.
+    pub deviation_percent: f64,
+    /// The claim's tolerance on the deviation, in percent.
+    pub tolerance_percent: f64,
 }

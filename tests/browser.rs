@@ -1,7 +1,8 @@
 //! A real browser renders the report: headless Chromium loads the whole study's `index.html` at
 //! a 1280 px desktop width and a small script measures the page as laid out (no horizontal
 //! scroll, no SVG text cut off by its view box, no legend over a data point, no number wrapped
-//! in its cell) and writes the results into the DOM, which `--dump-dom` reads back. A
+//! in its cell, no internal label such as "spec" or a YAML key in the text) and writes the
+//! results into the DOM, which `--dump-dom` reads back. A
 //! screenshot must show a drawn page (ink and the palette's plot colours).
 //! Under CI (`.ci/run` installs Chromium) a missing browser is a failure; elsewhere the test
 //! says so and passes.
@@ -16,7 +17,7 @@ const MEASURE: &str = r#"<script>
 (function () {
   var r = { scrollWidth: document.documentElement.scrollWidth, innerWidth: window.innerWidth,
             figures: 0, texts: 0, legends: 0, points: 0, numbers: 0,
-            clipped: [], covered: [], wrapped: [] };
+            clipped: [], covered: [], wrapped: [], jargon: [] };
   function inside(p, b) { return p.x > b.left && p.x < b.right && p.y > b.top && p.y < b.bottom; }
   document.querySelectorAll('svg.fig').forEach(function (svg, i) {
     r.figures++;
@@ -51,6 +52,14 @@ const MEASURE: &str = r#"<script>
     range.selectNodeContents(td);
     if (range.getClientRects().length > 1) r.wrapped.push(td.textContent);
   });
+  // internal labels must not reach the reader: the engineering spec, its [U] marks, YAML keys
+  // every text node, folded-in details included, scripts and styles not
+  var text = '', walk = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+  while (walk.nextNode()) {
+    var tag = walk.currentNode.parentNode.nodeName.toLowerCase();
+    if (tag !== 'script' && tag !== 'style') text += walk.currentNode.nodeValue + ' ';
+  }
+  r.jargon = (text.match(/.{0,40}(\bspec\b|\[U\]|\b[a-z]+_[a-z_]+\.[a-z_]+\b).{0,20}/g) || []);
   var pre = document.createElement('pre');
   pre.id = 'measure';
   pre.textContent = JSON.stringify(r);
@@ -168,6 +177,7 @@ fn chromium_lays_out_the_whole_report_at_desktop_width() {
         ("clipped", "SVG texts cut off by their view box"),
         ("covered", "data points under a legend"),
         ("wrapped", "numbers wrapped in their cells"),
+        ("jargon", "internal labels in the page text"),
     ] {
         let found = list(&m, key);
         assert!(

@@ -8,7 +8,9 @@
 
 use crate::format;
 use crate::paths;
-use crate::results::{Cell, Claim, ExperimentResult, FlagLevel, StudyResults, Table, Verdict};
+use crate::results::{
+    Cell, Claim, ClaimNumber, ExperimentResult, FlagLevel, StudyResults, Table, Verdict,
+};
 use minijinja::{Environment, Value};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -75,6 +77,12 @@ struct ExperimentView {
     figures: Vec<FigureView>,
     tables: Vec<TableView>,
     claims: Vec<ClaimView>,
+    /// The printed numbers of panel figures, as a matrix coloured by deviation.
+    number_matrices: Vec<MatrixView>,
+    /// The other printed numbers, one row each.
+    numbers: Vec<NumberView>,
+    numbers_score: String,
+    conclusions_score: String,
     assumptions: Vec<RowView>,
     parameters: Vec<RowView>,
 }
@@ -98,6 +106,49 @@ struct FigureView {
     x_label: String,
     y_label: String,
     tables: Vec<TableView>,
+    /// Opens or closes a grid of panels (the panels of one paper figure).
+    grid_open: bool,
+    grid_close: bool,
+    in_grid: bool,
+    /// After the last panel: the paper's printed numbers beside ours.
+    matrix: Option<MatrixView>,
+}
+
+/// Paper, ours and the difference for the numbers printed under the panels of a figure.
+#[derive(Serialize, Clone)]
+struct MatrixView {
+    caption: String,
+    columns: Vec<String>,
+    rows: Vec<MatrixRow>,
+    rule: String,
+}
+
+#[derive(Serialize, Clone)]
+struct MatrixRow {
+    label: String,
+    anchor: String,
+    cells: Vec<MatrixCell>,
+}
+
+#[derive(Serialize, Clone)]
+struct MatrixCell {
+    paper: String,
+    ours: String,
+    delta: String,
+    class: &'static str,
+}
+
+/// One printed number of the paper beside ours.
+#[derive(Serialize)]
+struct NumberView {
+    statement: String,
+    figure_href: Option<String>,
+    paper: String,
+    ours: String,
+    delta: String,
+    class: &'static str,
+    verdict: &'static str,
+    reason: String,
 }
 
 #[derive(Serialize)]
@@ -126,6 +177,8 @@ struct ClaimView {
     figure_href: Option<String>,
     paper_value: String,
     observed: String,
+    /// The start of a long piece of evidence (the whole of it folds out).
+    observed_short: Option<String>,
     verdict: &'static str,
 }
 
@@ -151,6 +204,168 @@ fn score(claims: &[Claim]) -> String {
             claims.len() - agree
         )
     }
+}
+
+/// "17 of 30 reproduce": how many of the claims agree.
+fn score_of<'a>(claims: impl Iterator<Item = &'a Claim>, agree_word: &str) -> String {
+    let (mut n, mut agree) = (0, 0);
+    for c in claims {
+        n += 1;
+        agree += usize::from(c.verdict == Verdict::Agrees);
+    }
+    if n == 0 {
+        String::new()
+    } else {
+        format!("{agree} of {n} {agree_word}")
+    }
+}
+
+/// The colour class of a deviation, by its tolerance: within half, within, within twice, beyond.
+fn deviation_class(n: &ClaimNumber) -> &'static str {
+    let r = n.deviation_percent.abs() / n.tolerance_percent.max(f64::MIN_POSITIVE);
+    if r <= 0.5 {
+        "dev0"
+    } else if r <= 1.0 {
+        "dev1"
+    } else if r <= 2.0 {
+        "dev2"
+    } else {
+        "dev3"
+    }
+}
+
+/// A number with its unit ("1.75 µm", "2.87").
+fn with_unit(v: f64, unit: &str) -> String {
+    if unit.is_empty() {
+        format::sig(v, 3)
+    } else {
+        format!("{} {unit}", format::sig(v, 3))
+    }
+}
+
+/// The short label of a claim: its statement without the figure reference and the quantity.
+fn claim_label(c: &Claim) -> String {
+    let s = c.statement.split(" — ").next().unwrap_or(&c.statement);
+    match s.find(" (Fig") {
+        Some(i) => s[..i].to_string(),
+        None => s.to_string(),
+    }
+}
+
+fn number_view(c: &Claim, figure_href: Option<String>) -> NumberView {
+    let n = c.number.as_ref().expect("a number claim");
+    let within = if c.verdict == Verdict::Agrees {
+        "within"
+    } else {
+        "beyond"
+    };
+    NumberView {
+        statement: c.statement.clone(),
+        figure_href,
+        paper: with_unit(n.paper, &n.unit),
+        ours: with_unit(n.ours, &n.unit),
+        delta: format::percent(n.deviation_percent),
+        class: deviation_class(n),
+        verdict: verdict_word(c.verdict),
+        reason: format!(
+            "{} from the paper, {within} ±{} %",
+            format::percent(n.deviation_percent),
+            format::sig(n.tolerance_percent, 3)
+        ),
+    }
+}
+
+fn verdict_word(v: Verdict) -> &'static str {
+    match v {
+        Verdict::Agrees => "agrees",
+        Verdict::Differs => "differs",
+    }
+}
+
+fn empty_cell() -> MatrixCell {
+    MatrixCell {
+        paper: String::new(),
+        ours: String::new(),
+        delta: String::new(),
+        class: "",
+    }
+}
+
+/// The printed numbers of each panel figure (at least two panels): one row per panel, one
+/// column per quantity, keyed by the paper figure number ("22").
+fn number_matrices(e: &ExperimentResult, figures: &[FigureView]) -> Vec<(String, MatrixView)> {
+    let mut out: Vec<(String, MatrixView)> = Vec::new();
+    for c in &e.claims {
+        let (Some(n), Some(paper)) = (&c.number, c.paper_figure.as_deref()) else {
+            continue;
+        };
+        let Some(panel) = super::panel_of(Some(paper)) else {
+            continue;
+        };
+        let k = match out.iter().position(|(p, _)| p == panel) {
+            Some(k) => k,
+            None => {
+                out.push((
+                    panel.to_string(),
+                    MatrixView {
+                        caption: format!(
+                            "Paper Fig. {panel}: the values printed under its panels beside ours"
+                        ),
+                        columns: Vec::new(),
+                        rows: Vec::new(),
+                        rule: String::new(),
+                    },
+                ));
+                out.len() - 1
+            }
+        };
+        let m = &mut out[k].1;
+        if !m.columns.contains(&n.quantity) {
+            m.columns.push(n.quantity.clone());
+        }
+        let col = m.columns.iter().position(|q| *q == n.quantity).unwrap_or(0);
+        let label = format!("{paper}: {}", claim_label(c));
+        let anchor = e
+            .figures
+            .iter()
+            .zip(figures)
+            .find(|(f, _)| f.paper_figure.as_deref() == Some(paper))
+            .map(|(_, v)| v.anchor.clone())
+            .unwrap_or_default();
+        let row = match m.rows.iter().position(|r| r.label == label) {
+            Some(r) => r,
+            None => {
+                m.rows.push(MatrixRow {
+                    label,
+                    anchor,
+                    cells: Vec::new(),
+                });
+                m.rows.len() - 1
+            }
+        };
+        let cells = &mut m.rows[row].cells;
+        while cells.len() <= col {
+            cells.push(empty_cell());
+        }
+        cells[col] = MatrixCell {
+            paper: with_unit(n.paper, &n.unit),
+            ours: with_unit(n.ours, &n.unit),
+            delta: format::percent(n.deviation_percent),
+            class: deviation_class(n),
+        };
+        m.rule = format!(
+            "Colour: the deviation within half the tolerance of ±{} % (dark green), within it (light green), within twice it (orange), beyond (red).",
+            format::sig(n.tolerance_percent, 3)
+        );
+    }
+    out.retain(|(_, m)| m.rows.len() >= 2);
+    for (_, m) in &mut out {
+        let width = m.columns.len();
+        for r in &mut m.rows {
+            r.cells.resize_with(width, empty_cell);
+        }
+    }
+    out
 }
 
 fn paper_ref(kind: &str, v: &Option<String>) -> Option<String> {
@@ -272,12 +487,89 @@ fn table_view(
     }
 }
 
+/// Unit suffixes of the YAML field names and how the page writes them.
+const UNIT_SUFFIXES: [(&str, &str); 12] = [
+    ("_n_s_per_m", "N·s/m"),
+    ("_n_per_m", "N/m"),
+    ("_kg_m2", "kg·m²"),
+    ("_mm", "mm"),
+    ("_deg", "°"),
+    ("_khz", "kHz"),
+    ("_hz", "Hz"),
+    ("_nm", "N·m"),
+    ("_pa", "Pa"),
+    ("_kg", "kg"),
+    ("_db", "dB"),
+    ("_percent", "%"),
+];
+
+/// A field path in words: `gear_pair.pinion.fillet_radius_mm` → "Pinion: fillet radius (mm)".
+fn field_name(path: &str) -> String {
+    let mut parts: Vec<&str> = path.split('.').collect();
+    let leaf = parts.pop().unwrap_or(path);
+    let (leaf, unit) = UNIT_SUFFIXES
+        .iter()
+        .find_map(|(suf, u)| leaf.strip_suffix(suf).map(|l| (l, Some(*u))))
+        .unwrap_or((leaf, None));
+    let words = |s: &str| s.replace('_', " ");
+    let group = match parts.as_slice() {
+        [] => String::new(),
+        [.., last] if *last != "gear_pair" => format!("{}: ", capitalised(&words(last))),
+        _ => String::new(),
+    };
+    let name = if group.is_empty() {
+        capitalised(&words(leaf))
+    } else {
+        words(leaf)
+    };
+    match unit {
+        Some(u) => format!("{group}{name} ({u})"),
+        None => format!("{group}{name}"),
+    }
+}
+
+fn capitalised(s: &str) -> String {
+    let mut c = s.chars();
+    match c.next() {
+        Some(f) => f.to_uppercase().chain(c).collect(),
+        None => String::new(),
+    }
+}
+
+/// A value as written in YAML, for people: numbers without float noise, lists as ranges, words
+/// without underscores.
+fn field_value(v: &str) -> String {
+    // the shortest form that reads back as the value written
+    let short = |x: f64| -> String {
+        (1..=6)
+            .map(|d| format::sig(x, d))
+            .find(|t| t.parse::<f64>().is_ok_and(|y| (y - x).abs() <= 1e-9 * x.abs()))
+            .unwrap_or_else(|| format::sig(x, 6))
+    };
+    if let Ok(x) = v.trim().parse::<f64>() {
+        return short(x);
+    }
+    let items: Vec<&str> = v
+        .split("- ")
+        .map(str::trim)
+        .filter(|p| !p.is_empty())
+        .collect();
+    if v.trim_start().starts_with("- ") && items.iter().all(|p| p.parse::<f64>().is_ok()) {
+        return items
+            .iter()
+            .map(|p| short(p.parse().unwrap_or(f64::NAN)))
+            .collect::<Vec<_>>()
+            .join("–");
+    }
+    v.replace('_', " ")
+}
+
 fn rows_of_parameters(e: &ExperimentResult) -> Vec<RowView> {
     e.parameters
         .iter()
         .map(|p| RowView {
-            field: p.field.clone(),
-            value: p.value.clone(),
+            field: field_name(&p.field),
+            value: field_value(&p.value),
             origin: p.origin.clone(),
             meaning: String::new(),
         })
@@ -288,8 +580,8 @@ fn rows_of_assumptions(e: &ExperimentResult) -> Vec<RowView> {
     e.assumptions
         .iter()
         .map(|a| RowView {
-            field: a.field.clone(),
-            value: a.value.clone(),
+            field: field_name(&a.field),
+            value: field_value(&a.value),
             origin: String::new(),
             meaning: a.meaning.clone(),
         })
@@ -315,6 +607,7 @@ fn experiment_view(
     shared: (&[RowView], &[RowView]),
     printed: &mut Printed,
 ) -> ExperimentView {
+    let grid = super::in_panel_grid(&e.figures);
     let mut figures: Vec<FigureView> = e
         .figures
         .iter()
@@ -332,8 +625,29 @@ fn experiment_view(
             x_label: f.x_label.clone(),
             y_label: f.y_label.clone(),
             tables: Vec::new(),
+            grid_open: grid[k] && (k == 0 || !grid[k - 1]),
+            grid_close: grid[k] && (k + 1 == grid.len() || !grid[k + 1]),
+            in_grid: grid[k],
+            matrix: None,
         })
         .collect();
+    // the paper's printed numbers under the last panel of their figure
+    let matrices = number_matrices(e, &figures);
+    for (panel, m) in &matrices {
+        if let Some(last) = e
+            .figures
+            .iter()
+            .rposition(|f| super::panel_of(f.paper_figure.as_deref()) == Some(panel.as_str()))
+        {
+            figures[last].matrix = Some(m.clone());
+        }
+    }
+    let in_matrix = |c: &Claim| {
+        c.number.is_some()
+            && matrices
+                .iter()
+                .any(|(p, _)| super::panel_of(c.paper_figure.as_deref()) == Some(p.as_str()))
+    };
     let mut tables = Vec::new();
     for (k, t) in e.tables.iter().enumerate() {
         let label = format!("Table {n}.{}", k + 1);
@@ -379,9 +693,22 @@ fn experiment_view(
             .collect(),
         figures,
         tables,
+        numbers_score: score_of(
+            e.claims.iter().filter(|c| c.number.is_some()),
+            "within tolerance",
+        ),
+        conclusions_score: score_of(e.claims.iter().filter(|c| c.number.is_none()), "reproduce"),
+        numbers: e
+            .claims
+            .iter()
+            .filter(|c| c.number.is_some() && !in_matrix(c))
+            .map(|c| number_view(c, figure_href(&c.paper_figure)))
+            .collect(),
+        number_matrices: matrices.into_iter().map(|(_, m)| m).collect(),
         claims: e
             .claims
             .iter()
+            .filter(|c| c.number.is_none())
             .map(|c| {
                 let tag = c.paper_figure.as_ref().map(|p| format!("(Fig. {p})"));
                 ClaimView {
@@ -393,10 +720,11 @@ fn experiment_view(
                     figure_href: figure_href(&c.paper_figure),
                     paper_value: c.paper_value.clone(),
                     observed: c.observed.clone(),
-                    verdict: match c.verdict {
-                        Verdict::Agrees => "agrees",
-                        Verdict::Differs => "differs",
-                    },
+                    observed_short: (c.observed.chars().count() > 200).then(|| {
+                        let cut: String = c.observed.chars().take(140).collect();
+                        format!("{}…", &cut[..cut.rfind(' ').unwrap_or(cut.len())])
+                    }),
+                    verdict: verdict_word(c.verdict),
                 }
             })
             .collect(),
@@ -545,7 +873,11 @@ pub fn render(
             "Figures state the paper figure they correspond to. The scorecards compare our values with what the paper prints or claims; a claim that does not reproduce is shown as differing, with our numbers. Modelling choices the paper leaves open are listed in the appendix and, where a section changes them, in that section.".into(),
             "Time signals and spectra: hover for the values under the pointer, drag across a plot to zoom in, double-click to zoom out.".into(),
         ],
-        score: score(&all_claims),
+        score: format!(
+            "the paper's conclusions (trends, rankings, peak counts): {}; the numbers it prints (Fig. 22, Table 1, the percentages of its text): {}.",
+            score_of(all_claims.iter().filter(|c| c.number.is_none()), "reproduce"),
+            score_of(all_claims.iter().filter(|c| c.number.is_some()), "within their tolerance")
+        ),
         nav,
         paper_map,
         experiments,
@@ -572,6 +904,22 @@ pub fn render(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn yaml_fields_read_as_words_with_units() {
+        assert_eq!(
+            field_name("gear_pair.pinion.fillet_radius_mm"),
+            "Pinion: fillet radius (mm)"
+        );
+        assert_eq!(field_name("gear_pair.module_mm"), "Module (mm)");
+        assert_eq!(
+            field_name("operating.bearing_stiffness_n_per_m"),
+            "Operating: bearing stiffness (N/m)"
+        );
+        assert_eq!(field_value("656000000.0"), "6.56e8");
+        assert_eq!(field_value("- 0.0 - 20.0"), "0–20");
+        assert_eq!(field_value("plane_stress"), "plane stress");
+    }
 
     #[test]
     fn paper_references_sort_by_number_then_letter() {

@@ -8,7 +8,7 @@ pub mod plot;
 pub use html::RunMeta;
 
 use crate::paths;
-use crate::results::StudyResults;
+use crate::results::{Figure, FigureKind, StudyResults};
 use std::path::Path;
 
 /// Why the report could not be written.
@@ -21,16 +21,80 @@ pub enum ReportError {
 }
 
 /// Renders every figure of every experiment (in parallel; the order of the output is fixed).
+/// Signals and spectra of one family share their y range; panels of one paper figure are drawn
+/// for a grid of two columns.
 pub fn render_figures(results: &StudyResults) -> Result<Vec<Vec<String>>, ReportError> {
     use rayon::prelude::*;
     results
         .experiments
         .iter()
         .map(|e| {
+            let places = placements(&e.figures);
             e.figures
                 .par_iter()
-                .map(|f| plot::render(f).map_err(ReportError::Render))
+                .zip(places)
+                .map(|(f, p)| plot::render_placed(f, p).map_err(ReportError::Render))
                 .collect()
+        })
+        .collect()
+}
+
+/// The paper figure a panel belongs to: "22" for "22a"; None for a figure that is not a panel.
+pub(crate) fn panel_of(paper: Option<&str>) -> Option<&str> {
+    let p = paper?;
+    let number = p.strip_suffix(|c: char| c.is_ascii_lowercase())?;
+    (!number.is_empty() && number.chars().all(|c| c.is_ascii_digit())).then_some(number)
+}
+
+/// Per figure: whether it sits in a grid of panels (a run of at least two consecutive figures
+/// that are panels of the same paper figure).
+pub(crate) fn in_panel_grid(figs: &[Figure]) -> Vec<bool> {
+    let panel = |k: usize| panel_of(figs[k].paper_figure.as_deref());
+    (0..figs.len())
+        .map(|k| {
+            panel(k).is_some()
+                && ((k > 0 && panel(k - 1) == panel(k))
+                    || (k + 1 < figs.len() && panel(k + 1) == panel(k)))
+        })
+        .collect()
+}
+
+/// Signals and spectra drawn to one scale: same kind, y axis, x range and series.
+fn family_key(f: &Figure) -> Option<String> {
+    if !matches!(f.kind, FigureKind::TimeSeries | FigureKind::Spectrum) || f.y_range.is_some() {
+        return None;
+    }
+    let names: Vec<&str> = f.series.iter().map(|s| s.name.as_str()).collect();
+    Some(format!(
+        "{:?}|{}|{:?}|{names:?}",
+        f.kind, f.y_label, f.x_range
+    ))
+}
+
+fn placements(figs: &[Figure]) -> Vec<plot::Placement> {
+    let grid = in_panel_grid(figs);
+    let keys: Vec<Option<String>> = figs.iter().map(family_key).collect();
+    let extents: Vec<Option<[f64; 2]>> = figs.iter().map(plot::y_extent).collect();
+    figs.iter()
+        .enumerate()
+        .map(|(k, _)| {
+            let mut p = if grid[k] {
+                plot::PANEL
+            } else {
+                plot::Placement::default()
+            };
+            if let Some(key) = &keys[k] {
+                let members: Vec<usize> = (0..figs.len())
+                    .filter(|&j| keys[j].as_ref() == Some(key))
+                    .collect();
+                if members.len() > 1 {
+                    p.y_range = members
+                        .iter()
+                        .filter_map(|&j| extents[j])
+                        .reduce(|a, b| [a[0].min(b[0]), a[1].max(b[1])]);
+                }
+            }
+            p
         })
         .collect()
 }

@@ -76,9 +76,56 @@ const INDICATOR_COLOURS: [(&str, usize); 19] = [
     ("M8A", 7),
 ];
 
+/// How the page places a figure: its canvas and, for a family of figures drawn to one scale,
+/// the y range they share.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Placement {
+    pub width: u32,
+    pub height: u32,
+    pub y_range: Option<[f64; 2]>,
+}
+
+impl Default for Placement {
+    fn default() -> Self {
+        Placement {
+            width: WIDTH,
+            height: HEIGHT,
+            y_range: None,
+        }
+    }
+}
+
+/// A panel of a grid of two columns (the panels of one paper figure).
+pub const PANEL: Placement = Placement {
+    width: 640,
+    height: 400,
+    y_range: None,
+};
+
 /// Renders one figure to an SVG document.
 pub fn render(fig: &Figure) -> Result<String, String> {
-    let frame = Frame::new(fig);
+    render_placed(fig, Placement::default())
+}
+
+/// The lowest and highest y a signal or spectrum draws within its x range (unpadded), for a
+/// y range shared by a family of figures.
+pub fn y_extent(fig: &Figure) -> Option<[f64; 2]> {
+    let (x, _) = ranges(fig);
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for s in &fig.series {
+        for (xv, yv) in s.x.iter().zip(&s.y) {
+            if *xv >= x[0] && *xv <= x[1] && yv.is_finite() {
+                lo = lo.min(*yv);
+                hi = hi.max(*yv);
+            }
+        }
+    }
+    (lo < hi).then_some([lo, hi])
+}
+
+/// Renders one figure on a given canvas, with an optional shared y range.
+pub fn render_placed(fig: &Figure, place: Placement) -> Result<String, String> {
+    let frame = Frame::new(fig, place);
     let e = |e: String| format!("figure `{}`: {e}", fig.id);
     let axes = layer(frame.w, frame.h, |root| frame.draw_axes(root, fig)).map_err(e)?;
     let xt = layer(frame.w, frame.h, |root| frame.draw_x_ticks(root)).map_err(e)?;
@@ -178,8 +225,23 @@ struct Frame {
 }
 
 impl Frame {
-    fn new(fig: &Figure) -> Frame {
+    fn new(fig: &Figure, place: Placement) -> Frame {
         let (x, y) = ranges(fig);
+        let y = match place.y_range {
+            Some([lo, hi]) if fig.y_range.is_none() => {
+                let mut r = [lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo)];
+                if fig.kind == FigureKind::Spectrum && lo >= 0.0 {
+                    r[0] = 0.0;
+                }
+                if !fig.annotations.is_empty() {
+                    let rows = fig.annotations.len().min(4) as f64;
+                    r[1] += (0.045 * rows + 0.02) * (r[1] - r[0]);
+                }
+                r
+            }
+            _ => y,
+        };
+        let width = place.width;
         let log_y = wants_log_axis(fig);
         let y = if log_y {
             span(
@@ -192,12 +254,12 @@ impl Frame {
             y
         };
         let looks = looks(&fig.series);
-        let (title, mut subtitle) = short_title(&fig.title);
+        let (title, mut subtitle) = short_title(&fig.title, width);
         if let Some(zoom) = zoom_note(fig) {
             subtitle = if subtitle.is_empty() {
                 zoom
             } else {
-                short_title(&format!("x — {zoom} · {subtitle}")).1
+                short_title(&format!("x — {zoom} · {subtitle}"), width).1
             };
         }
         let mut entries = legend_entries(&fig.series, &looks);
@@ -211,7 +273,7 @@ impl Frame {
         {
             entries.clear();
         }
-        let legend = legend_rows(entries, WIDTH as f64 - 40.0);
+        let legend = legend_rows(entries, width as f64 - 40.0);
         let head = 12
             + (TITLE_PX as f64 * 1.3) as u32
             + if subtitle.is_empty() {
@@ -227,7 +289,7 @@ impl Frame {
             .map(|v| text_width(&y_fmt.format(*v), TICK_PX))
             .fold(0.0, f64::max);
         let y_label_area = widest as u32 + 14 + DESC_PX + 14;
-        let w = WIDTH;
+        let w = width;
         let (mut x, mut y) = (x, y);
         let body_h = if fig.kind == FigureKind::Drawing {
             // equal scales on both axes: the plot takes the data's aspect ratio, between a
@@ -244,7 +306,7 @@ impl Frame {
             widen(&mut y, (x[1] - x[0]) * plot_h / plot_w);
             plot_h as u32 + 56 + 8
         } else {
-            HEIGHT - 60
+            place.height - 60
         };
         let h = head + body_h;
         let mut frame = Frame {
@@ -659,13 +721,13 @@ fn in_legend(s: &Series) -> bool {
 
 /// A title for the figure's head: the part before " — " as the title, the rest as a smaller
 /// subtitle, each cut at a word boundary to fit the canvas (the caption has the full text).
-fn short_title(title: &str) -> (String, String) {
+fn short_title(title: &str, width: u32) -> (String, String) {
     let (main, sub) = match title.split_once(" — ") {
         Some((a, b)) => (a.trim(), b.trim()),
         None => (title.trim(), ""),
     };
     let fit = |s: &str, px: u32| -> String {
-        let max = ((WIDTH as f64 - 40.0) / text_width("x", px)) as usize;
+        let max = ((width as f64 - 40.0) / text_width("x", px)) as usize;
         if s.chars().count() <= max {
             return s.to_string();
         }
@@ -1061,7 +1123,7 @@ mod tests {
         let long = "Time-domain indicators of the residual signal, percentage change (%) — \
                     Scenario 3: cracks of different lengths on non-consecutive teeth (Table 6), \
                     CLP 5…30 %, cases 1 to 11 with their crack lengths";
-        let (t, s) = short_title(long);
+        let (t, s) = short_title(long, WIDTH);
         assert_eq!(
             t,
             "Time-domain indicators of the residual signal, percentage change (%)"

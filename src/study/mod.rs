@@ -152,10 +152,10 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
             },
             match m.crack_model {
                 CrackModel::Parallel => {
-                    "Model A: material beyond the line through the crack tip parallel to the centre line carries no load (Tian, Wu et al., Chen & Shao; spec §3.2)."
+                    "Model A: material beyond the line through the crack tip parallel to the centre line carries no load (Tian, Wu et al., Chen & Shao; docs/model.md §3.2)."
                 }
                 CrackModel::Oblique => {
-                    "Model B: the limiting line runs from the crack tip to the tooth tip (Ma et al. 2014; spec §3.2)."
+                    "Model B: the limiting line runs from the crack tip to the tooth tip (Ma et al. 2014; docs/model.md §3.2)."
                 }
             },
         ),
@@ -165,7 +165,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 CrackOrientation::Downward => "downward",
                 CrackOrientation::Upward => "upward",
             },
-            "Direction of the first crack segment from the top of the root fillet towards the centre line (spec §3.1, N4).",
+            "Direction of the first crack segment from the top of the root fillet towards the centre line (docs/model.md §3.1, N4).",
         ),
         a(
             "model.uncut_sections",
@@ -173,7 +173,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 UncutSections::Reduced => "reduced",
                 UncutSections::Healthy => "healthy",
             },
-            "Model A on sections below the crack's lowest point: reduced as written in spec §3.2, or kept healthy (spec N3).",
+            "Model A on sections below the crack's lowest point: reduced as written in docs/model.md §3.2, or kept healthy (docs/model.md N3).",
         ),
         a(
             "model.elasticity",
@@ -181,7 +181,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 Elasticity::PlaneStress => "plane_stress",
                 Elasticity::PlaneStrain => "plane_strain",
             },
-            "E for bending, axial and fillet-foundation energy; plane strain uses E/(1−ν²) (spec §2.6, P19).",
+            "E for bending, axial and fillet-foundation energy; plane strain uses E/(1−ν²) (docs/model.md §2.6, P19).",
         ),
         a(
             "model.root_angle",
@@ -189,7 +189,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 RootAngle::Geometric => "geometric",
                 RootAngle::RackCutter => "rack_cutter",
             },
-            "Root half angle θ_f of the Sainsot fillet-foundation term: from the circular-fillet geometry, or the rack-cutter formula (spec §2.4, N12).",
+            "Root half angle θ_f of the Sainsot fillet-foundation term: from the circular-fillet geometry, or the rack-cutter formula (docs/model.md §2.4, N12).",
         ),
         a(
             "model.friction_load",
@@ -197,7 +197,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 FrictionLoad::Static => "static",
                 FrictionLoad::Dynamic => "dynamic",
             },
-            "Friction force μ·LSR·F_N with the static normal load (paper eq. (8)), or with the dynamic mesh force (spec §4.3, P2).",
+            "Friction force μ·LSR·F_N with the static normal load (paper eq. (8)), or with the dynamic mesh force (docs/model.md §4.3, P2).",
         ),
         a(
             "model.angle_ratio",
@@ -205,7 +205,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 AngleRatio::Roll => "roll",
                 AngleRatio::Polar => "polar",
             },
-            "Angle of the stiffness-ratio curve of Fig. 11: roll angle α1 + α2, or polar angle of the load point (spec §2.8).",
+            "Angle of the stiffness-ratio curve of Fig. 11: roll angle α1 + α2, or polar angle of the load point (docs/model.md §2.8).",
         ),
         a(
             "model.initial_conditions",
@@ -213,40 +213,40 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 InitialConditions::Zero => "zero",
                 InitialConditions::Static => "static",
             },
-            "Start of the integration; the first revolution is discarded either way (spec §4.7).",
+            "Start of the integration; the first revolution is discarded either way (docs/model.md §4.7).",
         ),
         a(
             "fixed",
             "—",
-            "Circular root fillet with a radial flank below the base circle (spec §1.2); potential-energy stiffness instead of the paper's SolidWorks FE study; Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (spec §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (spec §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
+            "Circular root fillet with a radial flank below the base circle (docs/model.md §1.2); potential-energy stiffness instead of the paper's SolidWorks FE study; Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (docs/model.md §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (docs/model.md §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
         ),
         a(
             "simulation.seed",
             &exp.simulation.seed.to_string(),
-            "Noise: ChaCha20 keyed by the seed; stream = key·2³² + realisation with key = sweep·2¹⁶ + case; realisation 0 is added to the case's signal, 1 to the healthy signal its residual subtracts (spec §4.8).",
+            "Noise: ChaCha20 keyed by the seed; stream = key·2³² + realisation with key = sweep·2¹⁶ + case; realisation 0 is added to the case's signal, 1 to the healthy signal its residual subtracts (docs/model.md §4.8).",
         ),
         a(
             "simulation.snr_db",
             &format::num(exp.simulation.snr_db),
-            "White Gaussian noise at this SNR relative to the AC power of each clean signal (spec §4.8).",
+            "White Gaussian noise at this SNR relative to the AC power of each clean signal (docs/model.md §4.8).",
         ),
         a(
             "simulation.sample_rate_hz",
             &format::num(exp.simulation.sample_rate),
             &format!(
-                "Fixed-step RK4 at the sample rate over {} revolutions, keeping the last {} (spec §4.7).",
+                "Fixed-step RK4 at the sample rate over {} revolutions, keeping the last {} (docs/model.md §4.7).",
                 exp.simulation.revolutions, exp.simulation.kept_revolutions
             ),
         ),
         a(
             "crack_path.path_length_mm",
             &format::num(units::to_mm(exp.crack_path.path_length)),
-            "CL = CLP × PL, the Table 2 convention (spec P21).",
+            "CL = CLP × PL, the Table 2 convention (docs/model.md P21).",
         ),
     ]
 }
 
-/// Validity remarks: beam-model limits of crack states (spec P12), contact loss (P13), noise.
+/// Validity remarks: beam-model limits of crack states (docs/model.md P12), contact loss (P13), noise.
 fn flags(d: &StudyData) -> Vec<Flag> {
     let exp = d.exp;
     let mut out = Vec::new();
@@ -280,7 +280,7 @@ fn flags(d: &StudyData) -> Vec<Flag> {
             out.push(Flag {
                 level: FlagLevel::Warning,
                 message: format!(
-                    "Beam-model limit (spec P12): for CLP {} % the crack tip lies below the root circle, inside the rim, where the cantilever is clamped; the fillet-foundation term ignores the crack. Treat these stiffnesses as approximate.",
+                    "Beam-model limit (docs/model.md P12): for CLP {} % the crack tip lies below the root circle, inside the rim, where the cantilever is clamped; the fillet-foundation term ignores the crack. Treat these stiffnesses as approximate.",
                     below.join(", ")
                 ),
             });
@@ -289,7 +289,7 @@ fn flags(d: &StudyData) -> Vec<Flag> {
             out.push(Flag {
                 level: FlagLevel::Warning,
                 message: format!(
-                    "Crack on its second segment (CLP {} %): the beam model leaves its validity (spec P12).",
+                    "Crack on its second segment (CLP {} %): the beam model leaves its validity (docs/model.md P12).",
                     second.join(", ")
                 ),
             });
@@ -312,7 +312,7 @@ fn flags(d: &StudyData) -> Vec<Flag> {
             out.push(Flag {
                 level: FlagLevel::Warning,
                 message: format!(
-                    "Contact loss in sweep `{}`: the linear mesh force turns negative for {}; the paper's model has no separation law, so it is kept linear (spec P13).",
+                    "Contact loss in sweep `{}`: the linear mesh force turns negative for {}; the paper's model has no separation law, so it is kept linear (docs/model.md P13).",
                     exp.sweeps[s].id,
                     lost.join(", ")
                 ),

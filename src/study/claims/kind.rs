@@ -2,6 +2,7 @@
 
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
+use crate::results::ClaimNumber;
 use crate::study::metric::{Metric, MetricSource, Quantity, SignalKind};
 use crate::study::needs::Needs;
 use serde::Deserialize;
@@ -55,6 +56,10 @@ pub trait ClaimKind: Sized {
     fn needs(&self, n: &mut Needs);
     /// (observed, holds), or None when a number is missing.
     fn decide(&self, src: &dyn MetricSource) -> Option<(String, bool)>;
+    /// The paper's printed number beside ours, for the kinds that compare one.
+    fn number(&self, _src: &dyn MetricSource) -> Option<ClaimNumber> {
+        None
+    }
 }
 
 /// Comparison relation.

@@ -8,7 +8,7 @@
 use super::metric::MetricSource;
 use super::needs::Needs;
 use crate::experiment::{Experiment, InputError, Item, ItemCheck, hint_names};
-use crate::results::{Claim, Verdict};
+use crate::results::{Claim, ClaimNumber, Verdict};
 use kind::{ClaimKind, Head, Parsed};
 
 /// Declares the kinds: one line each, in the order their names are listed in hints.
@@ -44,6 +44,9 @@ macro_rules! registry {
             }
             fn decide(&self, src: &dyn MetricSource) -> Option<(String, bool)> {
                 match self { $(Check::$ty(k) => k.decide(src),)* }
+            }
+            fn number(&self, src: &dyn MetricSource) -> Option<ClaimNumber> {
+                match self { $(Check::$ty(k) => k.number(src),)* }
             }
         }
     };
@@ -145,6 +148,7 @@ pub fn evaluate(spec: &ClaimSpec, src: &dyn MetricSource) -> Claim {
         } else {
             Verdict::Differs
         },
+        number: spec.check.number(src),
     }
 }
 

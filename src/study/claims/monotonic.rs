@@ -1,6 +1,7 @@
 //! `monotonic`: the metrics rise (or fall) monotonically over a range of cases.
 
-use super::kind::{ClaimKind, Head, Parsed, list, need_metrics, series, signal};
+use super::kind::{ClaimKind, Head, Parsed, need_metrics, series, signal};
+use crate::format;
 use crate::experiment::{InputError, ItemCheck};
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
 use crate::study::needs::Needs;
@@ -67,8 +68,9 @@ impl ClaimKind for Monotonic {
     }
 
     fn decide(&self, src: &dyn MetricSource) -> Option<(String, bool)> {
-        let mut parts = Vec::new();
-        let mut all = true;
+        // the evidence in short: which metrics follow the trend, and for the others the first
+        // step against it and its size (the values are in the table behind the figure)
+        let (mut holds, mut against) = (Vec::new(), Vec::new());
         for &m in &self.metrics {
             let v = series(
                 src,
@@ -87,19 +89,23 @@ impl ClaimKind for Monotonic {
                 }
             });
             match bad {
-                None => parts.push(format!("{}: {}", m.label(), list(&v))),
-                Some(k) => {
-                    all = false;
-                    parts.push(format!(
-                        "{}: {} (not monotonic: case {} → {})",
-                        m.label(),
-                        list(&v),
-                        self.from_case + k,
-                        self.from_case + k + 1
-                    ));
-                }
+                None => holds.push(m.label().to_string()),
+                Some(k) => against.push(format!(
+                    "{} (case {} → {}: {})",
+                    m.label(),
+                    self.from_case + k,
+                    self.from_case + k + 1,
+                    format::percent(100.0 * (v[k + 1] - v[k]) / v[k].abs().max(f64::MIN_POSITIVE))
+                )),
             }
         }
-        Some((parts.join("; "), all))
+        let mut parts = Vec::new();
+        if !against.is_empty() {
+            parts.push(format!("a step against the trend: {}", against.join(", ")));
+        }
+        if !holds.is_empty() {
+            parts.push(format!("monotonic: {}", holds.join(", ")));
+        }
+        Some((parts.join("; "), against.is_empty()))
     }
 }

@@ -4,6 +4,7 @@
 use super::kind::{ClaimKind, Head, Parsed};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
+use crate::results::ClaimNumber;
 use crate::study::metric::{MetricSource, ScalarMetric};
 use crate::study::needs::Needs;
 use serde::Deserialize;
@@ -72,6 +73,26 @@ impl ClaimKind for Scalar {
             }
             ScalarMetric::ContactRatioStudyMaxErrorPercent => n.any_ratio_study(),
         }
+    }
+
+    fn number(&self, src: &dyn MetricSource) -> Option<ClaimNumber> {
+        let Bound::Near { expected, tolerance } = self.bound else {
+            return None;
+        };
+        let v = src.scalar(self.metric)?;
+        let (quantity, unit) = match self.metric {
+            ScalarMetric::ContactRatio => ("contact ratio", ""),
+            ScalarMetric::ContactRatioFormula => ("contact ratio (formula)", ""),
+            ScalarMetric::ContactRatioStudyMaxErrorPercent => ("largest error of the study", "%"),
+        };
+        Some(ClaimNumber {
+            quantity: quantity.into(),
+            paper: expected,
+            ours: v,
+            unit: unit.into(),
+            deviation_percent: 100.0 * (v - expected) / expected.abs().max(f64::MIN_POSITIVE),
+            tolerance_percent: 100.0 * tolerance,
+        })
     }
 
     fn decide(&self, src: &dyn MetricSource) -> Option<(String, bool)> {

@@ -5,6 +5,8 @@
 use super::kind::{ClaimKind, Head, Parsed, need_metrics, signal};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
+use crate::results::ClaimNumber;
+use crate::units;
 use crate::signal::indicators::Indicator;
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
 use crate::study::needs::Needs;
@@ -123,6 +125,28 @@ impl ClaimKind for Values {
 
     fn needs(&self, n: &mut Needs) {
         need_metrics(n, &[self.metric]);
+    }
+
+    fn number(&self, src: &dyn MetricSource) -> Option<ClaimNumber> {
+        let v = src.quantity(self.sweep, self.case, self.signal, self.metric, self.quantity)?;
+        let e = self.expected;
+        // values in metres are shown in µm, as on the figures
+        let (scale, unit): (fn(f64) -> f64, &str) =
+            match (self.metric.unit_suffix(), self.quantity) {
+                (Some("_m"), Quantity::Value) => (units::to_um, "µm"),
+                (Some("_percent"), _) | (_, Quantity::PercentChange) => (|x| x, "%"),
+                (Some("_n"), Quantity::Value) => (|x| x, "N"),
+                (Some("_n_per_m"), Quantity::Value) => (|x| x, "N/m"),
+                _ => (|x| x, ""),
+            };
+        Some(ClaimNumber {
+            quantity: self.metric.label().to_string(),
+            paper: scale(e),
+            ours: scale(v),
+            unit: unit.into(),
+            deviation_percent: 100.0 * if e != 0.0 { (v - e) / e.abs() } else { v },
+            tolerance_percent: 100.0 * self.tolerance,
+        })
     }
 
     fn decide(&self, src: &dyn MetricSource) -> Option<(String, bool)> {

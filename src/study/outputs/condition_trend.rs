@@ -204,7 +204,7 @@ impl Kind for ConditionTrend {
         let mut defs = table(
             m,
             "definitions",
-            "Definitions of the condition indicators (spec §5.3)".into(),
+            "Definitions of the condition indicators (docs/model.md §5.3)".into(),
             vec!["Quantity".into(), "Definition".into()],
         );
         defs.rows = definition_lines(&data.cfg)
@@ -236,21 +236,21 @@ fn signal_lines(cfg: &ConditionConfig) -> Vec<(&'static str, String)> {
             format!(
                 "sample-by-sample mean of the record's whole revolutions, N = {} samples per \
                  revolution; a record that is not a whole number of revolutions is rejected \
-                 (spec §5.3)",
+                 (docs/model.md §5.3)",
                 cfg.samples_per_rev
             ),
         ),
         (
             "order spectrum",
             "DFT of one TSA revolution, bin k = shaft order k; amplitude A(k) = 2|X_k|/N, so a \
-             cosine of amplitude a gives A = a (spec §5.2 scaling)"
+             cosine of amplitude a gives A = a (docs/model.md §5.2 scaling)"
                 .to_string(),
         ),
         (
             "regular",
             format!(
                 "TSA restricted to DC, shaft orders 1–{} and the mesh harmonics {z}·h, h = 1…{h} \
-                 (orders up to {}) (spec §5.3; MATLAB tsaregular)",
+                 (orders up to {}) (docs/model.md §5.3; MATLAB tsaregular)",
                 cfg.shaft_orders,
                 z * h
             ),
@@ -258,13 +258,13 @@ fn signal_lines(cfg: &ConditionConfig) -> Vec<(&'static str, String)> {
         (
             "residual_ci",
             "TSA − regular; the CI literature's residual, not the paper's faulty − healthy \
-             residual (spec §5.3, §7 P8; MATLAB tsaresidual)"
+             residual (docs/model.md §5.3, §7 P8; MATLAB tsaresidual)"
                 .to_string(),
         ),
         (
             "difference",
             format!(
-                "residual_ci minus the sidebands {z}·h ± 1…{}, h = 1…{h} (spec §5.3; MATLAB \
+                "residual_ci minus the sidebands {z}·h ± 1…{}, h = 1…{h} (docs/model.md §5.3; MATLAB \
                  tsadifference, NumSidebands = {})",
                 cfg.sidebands, cfg.sidebands
             ),
@@ -280,33 +280,33 @@ fn indicator_lines(cfg: &ConditionConfig) -> Vec<(&'static str, String)> {
     vec![
         (
             "FM0",
-            format!("(max TSA − min TSA) / Σ_{{h=1}}^{{{h}}} A({z}·h) (spec §5.3; Stewart 1977)"),
+            format!("(max TSA − min TSA) / Σ_{{h=1}}^{{{h}}} A({z}·h) (docs/model.md §5.3; Stewart 1977)"),
         ),
         (
             "FM4",
-            "N Σ(d − d̄)⁴ / [Σ(d − d̄)²]², d = difference signal (spec §5.3; Stewart 1977)"
+            "N Σ(d − d̄)⁴ / [Σ(d − d̄)²]², d = difference signal (docs/model.md §5.3; Stewart 1977)"
                 .to_string(),
         ),
         (
             "M6A",
-            "N² Σ(d − d̄)⁶ / [Σ(d − d̄)²]³ (spec §5.3; Martin 1989)".to_string(),
+            "N² Σ(d − d̄)⁶ / [Σ(d − d̄)²]³ (docs/model.md §5.3; Martin 1989)".to_string(),
         ),
         (
             "M8A",
-            "N³ Σ(d − d̄)⁸ / [Σ(d − d̄)²]⁴, N³ and not the N² of one public code (spec §5.3; \
+            "N³ Σ(d − d̄)⁸ / [Σ(d − d̄)²]⁴, N³ and not the N² of one public code (docs/model.md §5.3; \
              Martin 1989)"
                 .to_string(),
         ),
         (
             "NA4",
             "N Σ(r_M − r̄_M)⁴ / {(1/M) Σ_{j=1}^{M} Σ(r_j − r̄_j)²}², r = residual_ci, records \
-             ordered by increasing severity, M = 1-based index of the record (spec §5.3; \
+             ordered by increasing severity, M = 1-based index of the record (docs/model.md §5.3; \
              Zakrajsek, Handschuh & Decker 1994)"
                 .to_string(),
         ),
         (
             "NA4*",
-            "NA4 with the denominator {Σ(r_h − r̄_h)²}² of the healthy record (spec §5.3; \
+            "NA4 with the denominator {Σ(r_h − r̄_h)²}² of the healthy record (docs/model.md §5.3; \
              Decker 2002)"
                 .to_string(),
         ),
@@ -315,7 +315,7 @@ fn indicator_lines(cfg: &ConditionConfig) -> Vec<(&'static str, String)> {
             format!(
                 "E = |b + i·H[b]|, b = TSA band-passed to shaft orders {}–{} (mesh order {z} ± \
                  {b}, B = ⌊(Z − 1)/2⌋: the widest band whose neighbouring mesh-harmonic bands \
-                 do not overlap), analytic signal by FFT (spec §5.3; Zakrajsek et al. 1994)",
+                 do not overlap), analytic signal by FFT (docs/model.md §5.3; Zakrajsek et al. 1994)",
                 z - b,
                 z + b
             ),
@@ -323,20 +323,20 @@ fn indicator_lines(cfg: &ConditionConfig) -> Vec<(&'static str, String)> {
         (
             "NB4",
             "NA4 with r replaced by the envelope E: N Σ(E_M − Ē_M)⁴ / {(1/M) Σ_{j=1}^{M} \
-             Σ(E_j − Ē_j)²}² (spec §5.3; Zakrajsek et al. 1994)"
+             Σ(E_j − Ē_j)²}² (docs/model.md §5.3; Zakrajsek et al. 1994)"
                 .to_string(),
         ),
         (
             "ER",
-            "RMS(d) / RMS(regular), RMS about the mean (standard deviation, as spec §5.1), so \
-             the DC of the regular signal does not enter (spec §5.3; Swansson 1980)"
+            "RMS(d) / RMS(regular), RMS about the mean (standard deviation, as docs/model.md §5.1), so \
+             the DC of the regular signal does not enter (docs/model.md §5.3; Swansson 1980)"
                 .to_string(),
         ),
         (
             "SLF",
             format!(
                 "[A({}) + A({})] / RMS(TSA), first-order sidebands of the first mesh harmonic, \
-                 RMS about the mean (spec §5.3; MATLAB gearConditionMetrics)",
+                 RMS about the mean (docs/model.md §5.3; MATLAB gearConditionMetrics)",
                 z - 1,
                 z + 1
             ),
@@ -344,14 +344,14 @@ fn indicator_lines(cfg: &ConditionConfig) -> Vec<(&'static str, String)> {
         (
             "SI",
             format!(
-                "[A({}) + A({})] / 2 (spec §5.3; MATLAB gearConditionMetrics)",
+                "[A({}) + A({})] / 2 (docs/model.md §5.3; MATLAB gearConditionMetrics)",
                 z - 1,
                 z + 1
             ),
         ),
         (
             "degenerate inputs",
-            "an indicator whose denominator is zero (e.g. a zero signal) is NaN (JSON null); \
+            "an indicator whose denominator is zero (e.g. a zero signal) is not a number (n/a); \
              records shorter than one revolution or not whole revolutions are errors"
                 .to_string(),
         ),

@@ -120,7 +120,7 @@ impl Kind for ContactRatioStudy {
         }
         let max = units::to_percent(study.max_relative_error());
         t.notes.push(format!(
-            "Largest relative error {} % (paper: below 0.2 %). Steps per revolution: the minimum that keeps the counting error Z_p/N below the bound (spec N10), times {}.",
+            "Largest relative error {} % (paper: below 0.2 %). Steps per revolution: the minimum that keeps the counting error Z_p/N below the bound (docs/model.md N10), times {}.",
             format::sig(max, 3),
             format::num(cases.step_margin)
         ));

@@ -70,7 +70,7 @@ impl Kind for DynamicsSummary {
                 ]);
             }
         }
-        t.notes.push("The linear mesh law of the paper has no separation: a negative mesh force is kept and flagged (spec P13).".into());
+        t.notes.push("The linear mesh law of the paper has no separation: a negative mesh force is kept and flagged (docs/model.md P13).".into());
         Ok(Built {
             figures: Vec::new(),
             tables: vec![t],

@@ -98,7 +98,7 @@ impl Kind for NaturalFrequencies {
                 },
             ]);
         }
-        t.notes.push("Eigen-solution of the 12×12 state matrix of eqs. (15)–(20) (corrected, spec §4.4) at a constant mesh stiffness; friction acts as external forcing (spec §4.6).".into());
+        t.notes.push("Eigen-solution of the 12×12 state matrix of eqs. (15)–(20) (corrected, docs/model.md §4.4) at a constant mesh stiffness; friction acts as external forcing (docs/model.md §4.6).".into());
         Ok(Built {
             figures: Vec::new(),
             tables: vec![t],

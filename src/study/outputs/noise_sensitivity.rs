@@ -223,7 +223,7 @@ impl Kind for NoiseSensitivity {
             t.rows.push(row);
         }
         f.notes.push(format!(
-            "Seeds {base_seed} … {}: seed k re-draws both noise realisations of every case (spec P18). Dashed lines: min and max over the seeds.",
+            "Seeds {base_seed} … {}: seed k re-draws both noise realisations of every case (docs/model.md P18). Dashed lines: min and max over the seeds.",
             base_seed.wrapping_add(seeds as u64 - 1)
         ));
         let mut sep = table(

@@ -116,12 +116,25 @@ impl Kind for Spectrum {
         let mut f = figure(
             m,
             FigureKind::Spectrum,
-            format!(
-                "Spectrum of the {} signal — {}, {}",
-                self.signal.word(),
-                sw.label,
-                sw.cases[self.case].label
-            ),
+            {
+                // a band narrower than the analysis band is a zoom, and the title says so
+                let ab = exp.analysis.spectrum_band;
+                let zoom = if band[0] > ab[0] || band[1] < ab[1] {
+                    format!(
+                        ", zoom on {}–{} kHz",
+                        format::num(units::to_khz(band[0])),
+                        format::num(units::to_khz(band[1]))
+                    )
+                } else {
+                    String::new()
+                };
+                format!(
+                    "Spectrum of the {} signal{zoom} — {}, {}",
+                    self.signal.word(),
+                    sw.label,
+                    sw.cases[self.case].label
+                )
+            },
             "Frequency (kHz)",
             "Amplitude (µm)",
         );

@@ -174,12 +174,12 @@ impl Kind for StiffnessRatio {
             values.rows.push(vrow);
         }
         f.notes.push(format!(
-            "Potential-energy single-tooth stiffness (bending, shear, axial, fillet foundation; no Hertz) at {positions} load positions of equal {} angle from the start of the involute to the tip (AR definition `model.angle_ratio`: {}; spec §2.8). The paper used a SolidWorks FE model here.",
+            "Potential-energy single-tooth stiffness (bending, shear, axial, fillet foundation; no Hertz) at {positions} load positions of equal {} angle from the start of the involute to the tip (AR definition `model.angle_ratio`: {}; docs/model.md §2.8). The paper used a SolidWorks FE model here.",
             match ar { AngleRatio::Roll => "roll", AngleRatio::Polar => "polar" },
             match ar { AngleRatio::Roll => "θ = roll angle α1 + α2", AngleRatio::Polar => "θ = polar angle inv(α_r)" },
         ));
         coeffs.notes.push(
-            "The degree-6 fit is ill-conditioned (spec N8): compare fitted values, not coefficients."
+            "The degree-6 fit is ill-conditioned (docs/model.md N8): compare fitted values, not coefficients."
                 .into(),
         );
         Ok(Built {

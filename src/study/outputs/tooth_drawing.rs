@@ -128,13 +128,13 @@ impl Kind for ToothDrawing {
             let (xs, ys) = mm(path);
             let mut name = format!("CLP {} %", format::num(units::to_percent(*frac)));
             if *second {
-                name.push_str(" (segment 2)");
+                name.push_str(" (kinked path)");
             }
             f.series
                 .push(series(name, SeriesStyle::LineMarkers, xs, ys));
         }
         f.notes.push(format!(
-            "Crack path of spec §3.1: from the top of the root fillet at {}° to the normal of the centre line, turning at the centre line; CL = CLP × {} mm; geometric path {} mm.",
+            "Crack path of docs/model.md §3.1: from the top of the root fillet at {}° to the normal of the centre line, turning at the centre line; CL = CLP × {} mm; geometric path {} mm.",
             format::num(units::to_deg(exp.crack_path.angle)),
             format::num(units::to_mm(exp.crack_path.path_length)),
             format::num(units::to_mm(data.geometric_length)),
