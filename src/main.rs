@@ -96,7 +96,7 @@ fn main() -> ExitCode {
                     printable(&e.title),
                     e.sweeps.len(),
                     e.outputs.len(),
-                    e.claims.len()
+                    gearcrack::study::claim_count(&e)
                 );
             }
         }),
