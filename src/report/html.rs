@@ -543,7 +543,10 @@ fn field_value(v: &str) -> String {
     let short = |x: f64| -> String {
         (1..=6)
             .map(|d| format::sig(x, d))
-            .find(|t| t.parse::<f64>().is_ok_and(|y| (y - x).abs() <= 1e-9 * x.abs()))
+            .find(|t| {
+                t.parse::<f64>()
+                    .is_ok_and(|y| (y - x).abs() <= 1e-9 * x.abs())
+            })
             .unwrap_or_else(|| format::sig(x, 6))
     };
     if let Ok(x) = v.trim().parse::<f64>() {
