@@ -89,7 +89,7 @@ fn main() -> ExitCode {
             app::run(&files, &opts).map(|s| print_summary(&s, &opts.out))
         }
         Command::Check { files } => app::check(&files).map(|exps| {
-            for e in exps {
+            for (e, warnings) in exps {
                 println!(
                     "ok: {} — {} ({} sweeps, {} outputs, {} claims)",
                     printable(&e.source.display().to_string()),
@@ -98,6 +98,13 @@ fn main() -> ExitCode {
                     e.outputs.len(),
                     gearcrack::study::claim_count(&e)
                 );
+                for w in warnings {
+                    println!(
+                        "warning: {}: {}",
+                        printable(&e.source.display().to_string()),
+                        printable(&w)
+                    );
+                }
             }
         }),
     };

@@ -480,8 +480,38 @@ fn cases() -> Vec<(&'static str, String, &'static str, &'static str)> {
         (
             "pinion too small",
             params(&format!("gear_pair:\n  pinion:\n    teeth: 12{r}\n")),
-            "gear_pair.pinion",
+            "gear_pair.pinion.teeth",
             "too few",
+        ),
+        (
+            "profile shift out of range",
+            params(&format!(
+                "gear_pair:\n  pinion:\n    profile_shift_coefficient: 1.6{r}\n"
+            )),
+            "gear_pair.pinion.profile_shift_coefficient",
+            "[-1, 1.5]",
+        ),
+        (
+            "pointed tip",
+            params(&format!(
+                "gear_pair:\n  pinion:\n    teeth: 12\n    profile_shift_coefficient: 0.8{r}\n"
+            )),
+            "gear_pair.pinion.profile_shift_coefficient",
+            "pointed",
+        ),
+        (
+            "rack tip radius out of range",
+            params(&format!(
+                "gear_pair:\n  rack_tip_radius_coefficient: 1.2{r}\n"
+            )),
+            "gear_pair.rack_tip_radius_coefficient",
+            "[0, 1]",
+        ),
+        (
+            "unknown root fillet",
+            params(&format!("model:\n  root_fillet: elliptic{r}\n")),
+            "model.root_fillet",
+            "circular, rack_generated",
         ),
         (
             "contact ratio ≥ 2",

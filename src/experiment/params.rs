@@ -6,13 +6,19 @@ use super::locator::Locator;
 use super::raw::*;
 use super::types::*;
 use crate::params::{
-    CrackPathParams, GearParams, ModelOptions, OperatingParams, PairParams, SimulationParams,
+    CrackPathParams, GearParams, ISO53_RACK_TIP_RADIUS_COEFFICIENT, ModelOptions, OperatingParams,
+    PairParams, RootFillet, SimulationParams,
 };
 use crate::units;
 
 /// The parameter sections of a merged experiment, converted and checked (the pair's geometric validity is checked by `study::preflight`).
 pub(super) fn convert_params(ctx: &Locator, p: RawParams) -> Result<Parameters, InputError> {
-    let pair = convert_pair(ctx, p.gear_pair.unwrap_or_default())?;
+    let root_fillet = p
+        .model
+        .as_ref()
+        .and_then(|m| m.root_fillet)
+        .unwrap_or(RootFillet::Circular);
+    let pair = convert_pair(ctx, p.gear_pair.unwrap_or_default(), root_fillet)?;
     let model = convert_model(ctx, p.model.unwrap_or_default())?;
     let crack_path = convert_crack_path(ctx, p.crack_path.unwrap_or_default())?;
     let operating = convert_operating(ctx, p.operating.unwrap_or_default(), &pair)?;
@@ -36,8 +42,11 @@ fn convert_gear(ctx: &Locator, g: RawGear, path: &str) -> Result<GearParams, Inp
         &f("teeth"),
         5,
         1000,
-        " (a standard 20° tooth needs at least 18)",
+        " (without undercut a circular fillet needs Z ≥ 2 (h_a* − x)/sin²α0, 18 at 20° and x = 0; \
+         model.root_fillet: rack_generated models undercut down to 12 teeth and fewer)",
     )?;
+    let shift = g.profile_shift_coefficient.unwrap_or(0.0);
+    ctx.check_num(shift, &f("profile_shift_coefficient"), -1.0, 1.5, false)?;
     let bore = match g.bore_radius_mm {
         Some(v) => {
             ctx.check_num(v, &f("bore_radius_mm"), 0.0, 1e4, true)?;
@@ -58,11 +67,15 @@ fn convert_gear(ctx: &Locator, g: RawGear, path: &str) -> Result<GearParams, Inp
         bore_radius: bore,
         mass: ctx.num(g.mass_kg, &f("mass_kg"), 0.0, 1e6, true)?,
         inertia: ctx.num(g.inertia_kg_m2, &f("inertia_kg_m2"), 0.0, 1e6, true)?,
-        profile_shift: 0.0,
+        profile_shift: shift,
     })
 }
 
-fn convert_pair(ctx: &Locator, p: RawPair) -> Result<PairParams, InputError> {
+fn convert_pair(
+    ctx: &Locator,
+    p: RawPair,
+    root_fillet: RootFillet,
+) -> Result<PairParams, InputError> {
     let f = |name: &str| format!("gear_pair.{name}");
     let module = units::mm(ctx.num(p.module_mm, &f("module_mm"), 0.0, 100.0, true)?);
     let pressure_angle = units::deg(ctx.num(
@@ -100,8 +113,14 @@ fn convert_pair(ctx: &Locator, p: RawPair) -> Result<PairParams, InputError> {
         poisson_ratio: ctx.num(p.poisson_ratio, &f("poisson_ratio"), 0.0, 0.4999, false)?,
         pinion: convert_gear(ctx, p.pinion.unwrap_or_default(), "gear_pair.pinion")?,
         gear: convert_gear(ctx, p.gear.unwrap_or_default(), "gear_pair.gear")?,
-        root_fillet: crate::params::RootFillet::Circular,
-        rack_tip_radius_coefficient: crate::params::ISO53_RACK_TIP_RADIUS_COEFFICIENT,
+        root_fillet,
+        rack_tip_radius_coefficient: {
+            let v = p
+                .rack_tip_radius_coefficient
+                .unwrap_or(ISO53_RACK_TIP_RADIUS_COEFFICIENT);
+            ctx.check_num(v, &f("rack_tip_radius_coefficient"), 0.0, 1.0, false)?;
+            v
+        },
     })
 }
 
