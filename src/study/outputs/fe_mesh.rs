@@ -4,7 +4,6 @@
 use super::fe_tooth_stiffness::fe_model;
 use super::kind::{Built, Kind, Labels, Meta, figure, series};
 use crate::experiment::{InputError, ItemCheck};
-use crate::fe::tooth::ToothComparison;
 use crate::format;
 use crate::results::{FigureKind, SeriesStyle};
 use crate::study::data::StudyData;
@@ -37,7 +36,8 @@ pub struct Data {
     crack: Line,
     loads: Line,
     centre_line: Line,
-    result: ToothComparison,
+    /// Nodes, elements, DOFs and the smallest angle (°) of the whole mesh.
+    stats: (usize, usize, usize, f64),
 }
 
 /// One polyline per connected part that runs along every edge (depth first, each edge drawn
@@ -132,7 +132,7 @@ impl Kind for FeMesh {
             },
             loads: result.fe.positions.iter().map(|p| p.point).collect(),
             centre_line: result.fe.positions.iter().map(|p| p.centre_line_point).collect(),
-            result,
+            stats: (mesh.nodes.len(), mesh.elements.len(), result.fe.dofs, result.fe.min_angle_deg),
         })
     }
 
@@ -175,13 +175,13 @@ impl Kind for FeMesh {
             xs,
             ys,
         ));
-        let fe = &data.result.fe;
+        let (nodes, elements, dofs, min_angle) = data.stats;
         f.notes.push(format!(
             "Whole-gear mesh of 6-node triangles (drawn: the corner edges near the loaded tooth): {} nodes, {} elements, {} DOFs, smallest angle {}° (refinement bound 30°). Graded from 0.02 mm at the load patches to 1 mm in the body; the crack is a slit with duplicated nodes.",
-            fe.mesh.nodes.len(),
-            fe.mesh.elements.len(),
-            fe.dofs,
-            format::num(fe.min_angle_deg),
+            nodes,
+            elements,
+            dofs,
+            format::num(min_angle),
         ));
         Ok(Built {
             figures: vec![f],
