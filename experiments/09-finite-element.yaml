@@ -22,14 +22,12 @@ sweeps:
     single_crack: {tooth: 1, clp_percent: [0, 25, 45]}
 
 outputs:
-  - {kind: fe_mesh, id: fe-mesh, paper_figure: "10", clp_percent: 45}
   - kind: fe_tooth_stiffness
     id: fe-tooth-stiffness
     paper_figure: "11"
     paper_table: "3"
     clp_percent: [0, 25, 45]
     positions: 9
-  - {kind: stiffness_ratio, id: pem-stiffness-ratio, paper_figure: "11", clp_percent: [0, 25, 45], positions: 9, fit_degree: 6}
   - {kind: fe_convergence, id: fe-convergence-healthy, clp_percent: 0}
   - {kind: fe_convergence, id: fe-convergence-clp45, clp_percent: 45}
   - {kind: stiffness_summary, id: pem-stiffness-summary, sweeps: [clp]}
