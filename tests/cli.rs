@@ -204,7 +204,7 @@ fn other_gear_pairs_are_accepted_and_flagged() {
         "flag in the report"
     );
     assert!(
-        html.contains("model.root_fillet"),
+        html.contains("Model: root fillet"),
         "the report states the fillet"
     );
     // 12 teeth: refused with the circular fillet, modelled with the rack-cut one
