@@ -96,14 +96,24 @@ pub fn mesh_for(pair: &PairParams) -> Result<MeshGeometry, ContactError> {
 /// Contact-ratio formula, "Eq." of paper Fig. 5 (docs/model.md §1.3, paper ref. \[18\]), at the
 /// working centre distance a_w and pressure angle α_w of a shifted pair (a, α0 without shift):
 /// ε = [sqrt(r_a1² − r_b1²) + sqrt(r_a2² − r_b2²) − a_w sin α_w] / (π m cos α0).
+/// An undercut flank shortens the contact to its involute (docs/model.md §1.3): then the tip
+/// terms give way to sqrt(r_s² − r_b²) of the involute start r_s wherever that is the nearer end.
 pub fn contact_ratio_formula(mesh: &MeshGeometry) -> f64 {
     let (p, g) = (&mesh.pinion, &mesh.gear);
     let a = mesh.centre_distance;
     let alpha_w = mesh.working_pressure_angle;
-    ((p.tip_radius.powi(2) - p.base_radius.powi(2)).sqrt()
-        + (g.tip_radius.powi(2) - g.base_radius.powi(2)).sqrt()
-        - a * alpha_w.sin())
-        / (PI * p.module * p.pressure_angle.cos())
+    let p_b = PI * p.module * p.pressure_angle.cos();
+    let on_loa = |r: f64, rb: f64| (r.powi(2) - rb.powi(2)).sqrt();
+    if p.undercut || g.undercut {
+        let l = a * alpha_w.sin();
+        let s_a = (l - on_loa(g.tip_radius, g.base_radius))
+            .max(on_loa(p.involute_start_radius(), p.base_radius));
+        let s_b = on_loa(p.tip_radius, p.base_radius)
+            .min(l - on_loa(g.involute_start_radius(), g.base_radius));
+        return (s_b - s_a) / p_b;
+    }
+    (on_loa(p.tip_radius, p.base_radius) + on_loa(g.tip_radius, g.base_radius) - a * alpha_w.sin())
+        / p_b
 }
 
 /// Worst-case relative counting error of the mean number of contact points with `steps` steps per
@@ -1312,12 +1322,10 @@ mod tests {
                 "{what}: {} vs {closed}",
                 mesh.contact_ratio()
             );
-            if !mesh.pinion.undercut && !mesh.gear.undercut {
-                assert!(
-                    (contact_ratio_formula(&mesh) - closed).abs() < 1e-9 * closed,
-                    "{what}"
-                );
-            }
+            assert!(
+                (contact_ratio_formula(&mesh) - closed).abs() < 1e-9 * closed,
+                "{what}"
+            );
             let steps = minimum_steps(p.pinion.teeth, closed);
             let c = contact_ratio_case(&p, steps).unwrap();
             let rel = (c.code - closed).abs() / closed;
