@@ -11,6 +11,7 @@ pub mod contact;
 pub mod crack;
 pub mod dynamics;
 pub mod experiment;
+pub mod fe;
 pub mod format;
 pub mod geometry;
 pub mod iso6336;

@@ -58,6 +58,11 @@ pub fn load_all(paths: &[PathBuf]) -> Result<Vec<Experiment>, InputError> {
     Ok(exps)
 }
 
+/// Number of claims of the experiment's scorecard (a `values` item gives one per value).
+pub fn claim_count(exp: &Experiment) -> usize {
+    claims::parse_all(exp).map(|c| c.len()).unwrap_or(0)
+}
+
 /// As [`load_all`], with the validity warnings of each experiment (`gearcrack check` prints
 /// them; they never refuse).
 pub fn check_all(paths: &[PathBuf]) -> Result<Vec<(Experiment, Vec<String>)>, InputError> {
@@ -147,7 +152,8 @@ pub fn run(
     Ok((result, t))
 }
 
-/// The [U] choices of the spec, as stated in every experiment's report section.
+/// The modelling choices the paper leaves open (docs/model.md, marked [U]), as stated in every
+/// experiment's report section.
 fn assumptions(exp: &Experiment) -> Vec<Assumption> {
     let m = &exp.model;
     let a = |field: &str, value: &str, meaning: &str| Assumption {
@@ -283,7 +289,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
 }
 
 /// Validity remarks: the pair's model ranges (docs/model.md §8), beam-model limits of crack
-/// states (spec P12), contact loss (P13), noise.
+/// states (docs/model.md P12), contact loss (P13), noise.
 fn flags(d: &StudyData, pair_warnings: &[String]) -> Vec<Flag> {
     let exp = d.exp;
     let mut out: Vec<Flag> = pair_warnings
