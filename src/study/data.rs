@@ -11,7 +11,9 @@ use crate::experiment::Experiment;
 use crate::params::CrackState;
 use crate::signal::indicators::{self, Indicators};
 use crate::signal::noise::{self, NoisyCase};
-use crate::signal::spectrum::{MinProminence, SpectralPeak, Spectrum, SpectrumAnalyzer};
+use crate::signal::spectrum::{
+    FftBuffers, MinProminence, SpectralPeak, Spectrum, SpectrumAnalyzer,
+};
 use crate::stiffness::{MeshStiffness, PairTableCache, StiffnessModel};
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -195,30 +197,42 @@ impl<'a> StudyData<'a> {
         Ok(data)
     }
 
-    /// Simulates every distinct crack state in parallel; `tick` is called after each simulation.
+    /// Simulates every distinct crack state, [`dynamics::LANES`] states at a time in SIMD lanes
+    /// ([`dynamics::simulate_batch`]) and the batches in parallel; `tick` is called after each
+    /// simulation.
     pub fn simulate(&mut self, tick: &(dyn Fn() + Sync)) -> Result<(), StudyError> {
         let exp = self.exp;
         let DistinctStates {
             first: order,
             index: case_response,
         } = DistinctStates::of(exp);
-        let responses: Vec<Response> = order
-            .par_iter()
-            .map(|&(s, c)| {
-                let r = dynamics::simulate(
-                    &exp.pair,
-                    &exp.operating,
-                    &exp.simulation,
-                    &exp.model,
-                    &self.stiffness[s][c].mesh,
-                );
-                tick();
-                r.map_err(|e| StudyError::Dynamics {
-                    case: exp.sweeps[s].cases[c].label.clone(),
-                    source: e,
-                })
+        let batches: Vec<Vec<Result<Response, StudyError>>> = order
+            .par_chunks(dynamics::LANES)
+            .map(|chunk| {
+                let cases: Vec<dynamics::Case<'_>> = chunk
+                    .iter()
+                    .map(|&(s, c)| dynamics::Case {
+                        pair: &exp.pair,
+                        op: &exp.operating,
+                        sim: &exp.simulation,
+                        opts: &exp.model,
+                        stiffness: &self.stiffness[s][c].mesh,
+                    })
+                    .collect();
+                let out = dynamics::simulate_batch(&cases);
+                chunk.iter().for_each(|_| tick());
+                out.into_iter()
+                    .zip(chunk)
+                    .map(|(r, &(s, c))| {
+                        r.map_err(|e| StudyError::Dynamics {
+                            case: exp.sweeps[s].cases[c].label.clone(),
+                            source: e,
+                        })
+                    })
+                    .collect()
             })
-            .collect::<Result<_, _>>()?;
+            .collect();
+        let responses: Vec<Response> = batches.into_iter().flatten().collect::<Result<_, _>>()?;
         self.responses = responses;
         self.case_response = case_response;
         Ok(())
@@ -239,48 +253,86 @@ impl<'a> StudyData<'a> {
             .map_err(|e| StudyError::Signal(e.to_string()))?;
         let snr = exp.simulation.snr_db;
         let seed = exp.simulation.seed;
+        let signal_err = |e: &dyn std::fmt::Display| StudyError::Signal(e.to_string());
         let mut signals = Vec::new();
         for (s, row) in case_response.iter().enumerate() {
             let healthy = &clean[row[0]];
-            let cases: Vec<SignalCase> = row
+            // σ of n₂ once per sweep; the indicators of every case against the RMS of the
+            // healthy case's own noisy signals, computed once (the same numbers as per case)
+            let h = noise::HealthySignal::new(healthy, snr).map_err(|e| signal_err(&e))?;
+            let one = |c: usize, ri: usize| -> Result<SignalCase, StudyError> {
+                let x = &clean[ri];
+                let (mut original, mut residual) = (Vec::new(), Vec::new());
+                let info = noise::noisy_case_into(
+                    x,
+                    &h,
+                    snr,
+                    seed,
+                    noise_case_key(s, c),
+                    &mut original,
+                    &mut residual,
+                )
+                .map_err(|e| signal_err(&e))?;
+                let mut fft = FftBuffers::default();
+                let mut spec = |v: &[f64]| -> Result<Spectrum, StudyError> {
+                    let mut amplitude = Vec::new();
+                    analyzer
+                        .amplitude_into(v, &mut fft, &mut amplitude)
+                        .map_err(|e| signal_err(&e))?;
+                    Ok(Spectrum {
+                        n: analyzer.len(),
+                        fs: analyzer.fs(),
+                        amplitude,
+                    })
+                };
+                let (lo, hi) = x
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                        (a.min(v), b.max(v))
+                    });
+                Ok(SignalCase {
+                    clean_rms: (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt(),
+                    clean_half_range: 0.5 * (hi - lo),
+                    clean: x.clone(),
+                    response: ri,
+                    original: None,
+                    residual: None,
+                    spectrum_original: spec(&original)?,
+                    spectrum_residual: spec(&residual)?,
+                    noisy: NoisyCase {
+                        original,
+                        residual,
+                        seed: info.seed,
+                        stream_case: info.stream_case,
+                        stream_healthy: info.stream_healthy,
+                        sigma_case: info.sigma_case,
+                        sigma_healthy: info.sigma_healthy,
+                    },
+                })
+            };
+            let mut first = one(0, row[0])?;
+            first.original = indicators::reference_indicators(&first.noisy.original).ok();
+            first.residual = indicators::reference_indicators(&first.noisy.residual).ok();
+            // case_indicators' reference: the RMS of the healthy noisy signal (None: undefined)
+            let rms_orig = indicators::rms(&first.noisy.original).ok();
+            let rms_res = indicators::rms(&first.noisy.residual).ok();
+            let against = |x: &[f64], rms_h: Option<f64>| {
+                rms_h.and_then(|r| indicators::indicators(x, r).ok())
+            };
+            let rest: Vec<SignalCase> = row[1..]
                 .par_iter()
                 .enumerate()
-                .map(|(c, &ri)| -> Result<SignalCase, StudyError> {
-                    let x = &clean[ri];
-                    let noisy = noise::noisy_case(x, healthy, snr, seed, noise_case_key(s, c))
-                        .map_err(|e| StudyError::Signal(e.to_string()))?;
-                    let spec = |v: &[f64]| {
-                        analyzer
-                            .amplitude(v)
-                            .map_err(|e| StudyError::Signal(e.to_string()))
-                    };
-                    let (lo, hi) = x
-                        .iter()
-                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-                            (a.min(v), b.max(v))
-                        });
-                    Ok(SignalCase {
-                        clean_rms: (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt(),
-                        clean_half_range: 0.5 * (hi - lo),
-                        clean: x.clone(),
-                        response: ri,
-                        original: None,
-                        residual: None,
-                        spectrum_original: spec(&noisy.original)?,
-                        spectrum_residual: spec(&noisy.residual)?,
-                        noisy,
-                    })
+                .map(|(i, &ri)| {
+                    let mut case = one(i + 1, ri)?;
+                    case.original = against(&case.noisy.original, rms_orig);
+                    case.residual = against(&case.noisy.residual, rms_res);
+                    Ok(case)
                 })
-                .collect::<Result<_, _>>()?;
+                .collect::<Result<_, StudyError>>()?;
+            let mut cases = Vec::with_capacity(row.len());
+            cases.push(first);
+            cases.extend(rest);
             signals.push(cases);
-        }
-        // indicators against the healthy case 0 of the same sweep and signal kind
-        for row in signals.iter_mut() {
-            let (h_orig, h_res) = (row[0].noisy.original.clone(), row[0].noisy.residual.clone());
-            for (c, case) in row.iter_mut().enumerate() {
-                case.original = case_indicators(&case.noisy.original, &h_orig, c == 0);
-                case.residual = case_indicators(&case.noisy.residual, &h_res, c == 0);
-            }
         }
         self.signals = signals;
         self.analyzer = Some(analyzer);
