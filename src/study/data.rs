@@ -130,7 +130,11 @@ pub struct StudyData<'a> {
     /// `stiffness[sweep][case]`.
     pub stiffness: Vec<Vec<StiffnessCase>>,
     /// One simulation per distinct crack state.
+    /// The responses' scalars; their y1 and F_m records are emptied once the clean signal of
+    /// each is taken (no output reads them), so that a sweep does not hold them all.
     pub responses: Vec<Response>,
+    /// `clean[i]`: y1 − mean(y1) of `responses[i]` (m).
+    clean: Vec<Arc<Vec<f64>>>,
     /// `case_response[sweep][case]`: index into `responses`.
     pub case_response: Vec<Vec<usize>>,
     /// `signals[sweep][case]`, empty when the experiment needs no dynamics.
@@ -151,6 +155,7 @@ impl<'a> StudyData<'a> {
             model: None,
             stiffness: Vec::new(),
             responses: Vec::new(),
+            clean: Vec::new(),
             case_response: Vec::new(),
             signals: Vec::new(),
             analyzer: None,
@@ -206,7 +211,7 @@ impl<'a> StudyData<'a> {
             first: order,
             index: case_response,
         } = DistinctStates::of(exp);
-        let batches: Vec<Vec<Result<Response, StudyError>>> = order
+        let batches: Vec<Vec<Result<(Response, Arc<Vec<f64>>), StudyError>>> = order
             .par_chunks(dynamics::LANES)
             .map(|chunk| {
                 let cases: Vec<dynamics::Case<'_>> = chunk
@@ -224,16 +229,26 @@ impl<'a> StudyData<'a> {
                 out.into_iter()
                     .zip(chunk)
                     .map(|(r, &(s, c))| {
-                        r.map_err(|e| StudyError::Dynamics {
+                        let mut r = r.map_err(|e| StudyError::Dynamics {
                             case: exp.sweeps[s].cases[c].label.clone(),
                             source: e,
-                        })
+                        })?;
+                        let clean = Arc::new(noise::remove_mean(&r.y1));
+                        r.y1 = Vec::new();
+                        r.mesh_force = Vec::new();
+                        Ok((r, clean))
                     })
                     .collect()
             })
             .collect();
-        let responses: Vec<Response> = batches.into_iter().flatten().collect::<Result<_, _>>()?;
+        let (responses, clean): (Vec<Response>, Vec<Arc<Vec<f64>>>) = batches
+            .into_iter()
+            .flatten()
+            .collect::<Result<Vec<_>, _>>()?
+            .into_iter()
+            .unzip();
         self.responses = responses;
+        self.clean = clean;
         self.case_response = case_response;
         Ok(())
     }
@@ -242,12 +257,8 @@ impl<'a> StudyData<'a> {
     /// for the whole experiment).
     pub fn analyse(&mut self) -> Result<(), StudyError> {
         let exp = self.exp;
-        let responses = &self.responses;
         let case_response = &self.case_response;
-        let clean: Vec<Arc<Vec<f64>>> = responses
-            .iter()
-            .map(|r| Arc::new(noise::remove_mean(&r.y1)))
-            .collect();
+        let clean = &self.clean;
         let n = clean.first().map(|c| c.len()).unwrap_or(0);
         let analyzer = SpectrumAnalyzer::new(n, exp.simulation.sample_rate)
             .map_err(|e| StudyError::Signal(e.to_string()))?;
