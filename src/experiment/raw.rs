@@ -3,7 +3,7 @@
 
 use crate::params::{
     AngleRatio, CrackModel, CrackOrientation, Elasticity, FrictionLoad, InitialConditions,
-    RootAngle, UncutSections,
+    RootAngle, RootFillet, UncutSections,
 };
 use serde::{Deserialize, Serialize};
 
@@ -60,7 +60,8 @@ leaf!(
     RootAngle,
     FrictionLoad,
     AngleRatio,
-    InitialConditions
+    InitialConditions,
+    RootFillet
 );
 
 macro_rules! section_leaf {
@@ -76,6 +77,7 @@ section! {
         bore_radius_mm: f64,
         mass_kg: f64,
         inertia_kg_m2: f64,
+        profile_shift_coefficient: f64,
     }
 }
 
@@ -89,6 +91,7 @@ section! {
         face_width_mm: f64,
         youngs_modulus_pa: f64,
         poisson_ratio: f64,
+        rack_tip_radius_coefficient: f64,
         pinion: RawGear,
         gear: RawGear,
     }
@@ -136,6 +139,7 @@ section! {
         uncut_sections: UncutSections,
         elasticity: Elasticity,
         root_angle: RootAngle,
+        root_fillet: RootFillet,
         friction_load: FrictionLoad,
         angle_ratio: AngleRatio,
         initial_conditions: InitialConditions,

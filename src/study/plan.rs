@@ -12,6 +12,8 @@ pub struct Plan {
     pub outputs: Vec<Output>,
     pub claims: Vec<ClaimSpec>,
     pub needs: Needs,
+    /// Validity flags of the pair for what is computed (docs/model.md §8); never refusals.
+    pub warnings: Vec<String>,
 }
 
 impl Plan {
@@ -35,10 +37,12 @@ impl Plan {
         }
         needs.at.clear();
         preflight::models(exp, &mesh, &needs)?;
+        let warnings = preflight::warnings(&mesh, &needs);
         Ok(Plan {
             outputs,
             claims,
             needs,
+            warnings,
         })
     }
 }

@@ -60,6 +60,7 @@ registry! {
     stiffness_ratio::StiffnessRatio,
     mesh_stiffness::MeshStiffness,
     stiffness_summary::StiffnessSummary,
+    iso_6336_stiffness::Iso6336Stiffness,
     crack_cases::CrackCases,
     natural_frequencies::NaturalFrequencies,
     dynamics_summary::DynamicsSummary,
