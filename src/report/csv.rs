@@ -77,4 +77,26 @@ mod tests {
         assert_eq!(field("CLP (%)"), "CLP (%)");
         assert_eq!(field("a, b"), "\"a, b\"");
     }
+
+    /// RFC 4180 reading of one cell.
+    fn unquote(cell: &str) -> String {
+        match cell.strip_prefix('"').and_then(|c| c.strip_suffix('"')) {
+            Some(inner) => inner.replace("\"\"", "\""),
+            None => cell.to_string(),
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn cells_round_trip_and_never_start_a_formula(s in "\\PC*|[=+@\\-\t\r,\"\n0-9a-z. ]{0,12}") {
+            let cell = field(&s);
+            let read = unquote(&cell);
+            let dangerous = read.starts_with(['=', '+', '-', '@', '\t', '\r']);
+            proptest::prop_assert!(!dangerous || read.trim().parse::<f64>().is_ok_and(f64::is_finite));
+            let original = if read.starts_with('\'') && !s.starts_with('\'') { &read[1..] } else { &read[..] };
+            proptest::prop_assert_eq!(original, s.as_str());
+            // a quoted cell holds the whole text; an unquoted one has no separator in it
+            proptest::prop_assert!(cell.starts_with('"') || !cell.contains([',', '"', '\n', '\r']));
+        }
+    }
 }
