@@ -5,6 +5,7 @@
 //!
 //! A leaf: this module imports only `params` and `units`, no physics, results or signal types.
 
+mod input;
 mod locate;
 mod params;
 pub mod raw;
@@ -12,6 +13,7 @@ mod read;
 mod refs;
 mod sweeps;
 
+pub use input::{MAX_DEPTH, MAX_EXPANDED_BYTES, MAX_FILE_BYTES, MAX_NODES};
 pub use locate::locate;
 pub use read::hint_names;
 pub use refs::ItemCheck;

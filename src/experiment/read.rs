@@ -96,7 +96,13 @@ impl Locator {
         lo_open: bool,
     ) -> Result<(), InputError> {
         let ok = if lo_open { x > lo } else { x >= lo } && x <= hi && !x.is_nan();
-        if ok {
+        if ok && x.is_subnormal() {
+            Err(self.err(
+                field,
+                format!("{x:e} is too small to compute with (a subnormal number)"),
+                Some("give 0 or a value of normal size; check the unit in the field's name".into()),
+            ))
+        } else if ok {
             Ok(())
         } else {
             let range = format!("{}{lo}, {hi}]", if lo_open { "(" } else { "[" });
@@ -160,9 +166,23 @@ impl Locator {
                 Some("use letters, digits, '-' and '_' only".into()),
             ));
         }
+        if id.len() > MAX_ID_LEN {
+            return Err(self.err(
+                field,
+                format!(
+                    "the id `{}…` has {} characters, more than the {MAX_ID_LEN} of a file name gearcrack writes",
+                    &id[..16],
+                    id.len()
+                ),
+                Some("ids name the report's files; use a short one".into()),
+            ));
+        }
         Ok(())
     }
 }
+
+/// The longest id of an experiment, sweep, output or claim (ids name files of the report).
+pub const MAX_ID_LEN: usize = 64;
 
 /// Splits a serde_yaml error into (field path, message without the position).
 fn split_serde_message(e: &serde_yaml::Error) -> (Option<String>, String) {
@@ -194,8 +214,53 @@ pub(super) fn suggestion(given: &str, valid: &[&str]) -> Option<String> {
 }
 
 pub(super) fn yaml_error(path: &Path, e: serde_yaml::Error) -> InputError {
+    yaml_error_in(path, "", e)
+}
+
+/// A serde_yaml error of the file `path` whose text is `text` ("" if unknown), as one located
+/// sentence with a hint.
+pub(super) fn yaml_error_in(path: &Path, text: &str, e: serde_yaml::Error) -> InputError {
     let (field, message) = split_serde_message(&e);
-    let loc = e.location();
+    let message = short_quotes(&message);
+    let mut loc = e.location().map(|l| (l.line(), l.column()));
+    let special = if message.contains("more than one document") {
+        loc = second_document(text).map(|l| (l, 1));
+        Some((
+            "the file holds more than one YAML document (a `---` line separates them)".to_string(),
+            "keep one experiment per file: remove the `---` line and what follows it".to_string(),
+        ))
+    } else if let Some(key) = message
+        .strip_prefix("duplicate field `")
+        .and_then(|r| r.split('`').next())
+    {
+        if let Some(p) = second_key(text, key) {
+            loc = Some(p);
+        }
+        Some((
+            format!("`{key}` is given twice"),
+            "give each field once: remove one of them".to_string(),
+        ))
+    } else if message.contains("tab character")
+        || (message.contains("cannot start any token")
+            && loc.and_then(|(l, c)| text.lines().nth(l - 1)?.chars().nth(c - 1)) == Some('\t'))
+    {
+        Some((
+            "a tab indents this line".to_string(),
+            "indent with spaces: YAML does not allow tabs for indentation".to_string(),
+        ))
+    } else {
+        None
+    };
+    if let Some((message, hint)) = special {
+        return InputError::from(InputProblem {
+            file: path.to_path_buf(),
+            line: loc.map(|l| l.0),
+            column: loc.map(|l| l.1),
+            field,
+            message,
+            hint: Some(hint),
+        });
+    }
     let mut hint = None;
     // "unknown field `x`, expected one of `a`, `b`" / "unknown variant `x`, expected …"
     if let Some(rest) = message
@@ -226,25 +291,101 @@ pub(super) fn yaml_error(path: &Path, e: serde_yaml::Error) -> InputError {
     };
     InputError::from(InputProblem {
         file: path.to_path_buf(),
-        line: loc.as_ref().map(|l| l.line()),
-        column: loc.as_ref().map(|l| l.column()),
+        line: loc.map(|l| l.0),
+        column: loc.map(|l| l.1),
         field,
         message,
         hint,
     })
 }
 
+/// The text of an experiment or base file, within the limits of [`super::input`].
 fn read(path: &Path) -> Result<String, InputError> {
-    std::fs::read_to_string(path).map_err(|e| {
+    let problem = |p: super::input::Problem| {
         InputError::from(InputProblem {
             file: path.to_path_buf(),
-            line: None,
-            column: None,
+            line: p.line,
+            column: p.column,
             field: None,
-            message: format!("cannot read the file: {e}"),
-            hint: None,
+            message: p.message,
+            hint: p.hint,
         })
-    })
+    };
+    let text = super::input::read_text(path).map_err(problem)?;
+    super::input::check_text(&text).map_err(problem)?;
+    Ok(text)
+}
+
+/// The 1-based line and column of the second key `key:` of the text (a duplicate field).
+fn second_key(text: &str, key: &str) -> Option<(usize, usize)> {
+    text.lines()
+        .enumerate()
+        .filter_map(|(i, l)| {
+            let t = l.trim_start_matches([' ', '-']);
+            let rest = t.strip_prefix(key)?.trim_start();
+            rest.starts_with(':')
+                .then_some((i + 1, l.len() - t.len() + 1))
+        })
+        .nth(1)
+}
+
+/// The 1-based line of the second document of the text (`---` after some content).
+fn second_document(text: &str) -> Option<usize> {
+    let mut content = false;
+    for (i, l) in text.lines().enumerate() {
+        if (l.starts_with("---") || l.starts_with("...")) && content {
+            return Some(i + 1);
+        }
+        if !l.trim().is_empty() && !l.trim_start().starts_with('#') && !l.starts_with("---") {
+            content = true;
+        }
+    }
+    None
+}
+
+/// A serde_yaml message with the text of a quoted value cut to a short token, and Rust type names
+/// replaced: a file that is not YAML is never quoted at length.
+fn short_quotes(message: &str) -> String {
+    if message.starts_with("invalid type: string \"") && message.contains("expected struct ") {
+        // a file (or section) that reads as one plain text: not quoted at all
+        return "found a text where a mapping of fields is expected".into();
+    }
+    let mut m = message.to_string();
+    if let Some(start) = m.find("string \"")
+        && let Some(len) = m[start + 8..].find("\", expected")
+    {
+        let value = &m[start + 8..start + 8 + len];
+        let short: String = if value.chars().count() > 24 || value.contains('\n') {
+            let head: String = value
+                .lines()
+                .next()
+                .unwrap_or("")
+                .chars()
+                .take(16)
+                .collect();
+            format!("{head}…")
+        } else {
+            value.to_string()
+        };
+        m.replace_range(start + 8..start + 8 + len, &short);
+    }
+    for (rust, plain) in [
+        (
+            "expected struct RawExperiment",
+            "expected a mapping of experiment fields",
+        ),
+        (
+            "expected struct RawParams",
+            "expected a mapping of parameter sections",
+        ),
+    ] {
+        m = m.replace(rust, plain);
+    }
+    if let Some(i) = m.find("expected struct ") {
+        m.truncate(i);
+        m.push_str("expected a mapping of fields");
+    }
+    m
 }
 
 /// "did you mean `x`? valid names: …" for a name not among `valid`.
@@ -257,7 +398,8 @@ pub fn hint_names(given: &str, valid: &[&str]) -> String {
 
 pub(super) fn load(path: &Path) -> Result<Experiment, InputError> {
     let text = read(path)?;
-    let raw: RawExperiment = serde_yaml::from_str(&text).map_err(|e| yaml_error(path, e))?;
+    let raw: RawExperiment =
+        serde_yaml::from_str(&text).map_err(|e| yaml_error_in(path, &text, e))?;
     let id = path
         .file_stem()
         .and_then(|s| s.to_str())
@@ -268,6 +410,7 @@ pub(super) fn load(path: &Path) -> Result<Experiment, InputError> {
         text,
     };
     if id.is_empty()
+        || id.len() > MAX_ID_LEN
         || !id
             .chars()
             .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
@@ -278,37 +421,32 @@ pub(super) fn load(path: &Path) -> Result<Experiment, InputError> {
             column: None,
             field: None,
             message: format!("the file name `{id}` cannot be an experiment id"),
-            hint: Some("use letters, digits, '-' and '_' only, e.g. single-crack.yaml".into()),
+            hint: Some(format!(
+                "use at most {MAX_ID_LEN} letters, digits, '-' and '_', e.g. single-crack.yaml"
+            )),
         }));
     }
-    let (base_raw, base_src) = match &raw.base {
+    let (base_raw, base_src, exp_src) = match &raw.base {
         Some(b) => {
-            let bpath = path.parent().unwrap_or(Path::new(".")).join(b);
-            if !bpath.is_file() {
-                let ctx = Locator {
-                    exp: exp_src,
-                    base: None,
-                };
-                return Err(ctx.err(
-                    "base",
-                    format!("base file {} does not exist", bpath.display()),
-                    Some(
-                        "the path is relative to the experiment file, e.g. base/paper.yaml".into(),
-                    ),
-                ));
-            }
+            let ctx = Locator {
+                exp: exp_src,
+                base: None,
+            };
+            let bpath = base_path(&ctx, path, b)?;
+            let exp_src = ctx.exp;
             let btext = read(&bpath)?;
             let braw: RawParams =
-                serde_yaml::from_str(&btext).map_err(|e| yaml_error(&bpath, e))?;
+                serde_yaml::from_str(&btext).map_err(|e| yaml_error_in(&bpath, &btext, e))?;
             (
                 braw,
                 Some(Source {
                     path: bpath,
                     text: btext,
                 }),
+                exp_src,
             )
         }
-        None => (RawParams::default(), None),
+        None => (RawParams::default(), None, exp_src),
     };
     let ctx = Locator {
         exp: exp_src,
@@ -318,6 +456,62 @@ pub(super) fn load(path: &Path) -> Result<Experiment, InputError> {
     let merged = own.clone().merge(base_raw);
     let parameters = parameter_rows(&own, &merged, ctx.base.as_ref().map(|b| &b.path));
     convert(ctx, id, raw, merged, parameters)
+}
+
+/// The base file of `exp` named by `base:`: a relative path (from the experiment file's folder,
+/// `..` allowed) to an existing `*.yaml`/`*.yml` regular file other than the experiment itself.
+fn base_path(ctx: &Locator, exp: &Path, base: &str) -> Result<PathBuf, InputError> {
+    let given = Path::new(base);
+    let hint = || Some("the path is relative to the experiment file, e.g. base/paper.yaml".into());
+    if given.is_absolute() || base.starts_with('~') {
+        return Err(ctx.err(
+            "base",
+            "the base file must be given by a relative path",
+            hint(),
+        ));
+    }
+    if !matches!(
+        given.extension().and_then(|e| e.to_str()),
+        Some("yaml") | Some("yml")
+    ) {
+        return Err(ctx.err(
+            "base",
+            "the base file must be a YAML file (*.yaml or *.yml)",
+            hint(),
+        ));
+    }
+    let bpath = exp.parent().unwrap_or(Path::new(".")).join(given);
+    match std::fs::metadata(&bpath) {
+        Err(_) => Err(ctx.err(
+            "base",
+            format!("base file {} does not exist", bpath.display()),
+            hint(),
+        )),
+        Ok(m) if m.is_dir() => Err(ctx.err(
+            "base",
+            format!("{} is a directory, not a base file", bpath.display()),
+            hint(),
+        )),
+        Ok(m) if !m.is_file() => Err(ctx.err(
+            "base",
+            format!("{} is not a regular file", bpath.display()),
+            hint(),
+        )),
+        Ok(_) => {
+            let same = match (std::fs::canonicalize(exp), std::fs::canonicalize(&bpath)) {
+                (Ok(a), Ok(b)) => a == b,
+                _ => false,
+            };
+            if same {
+                return Err(ctx.err(
+                    "base",
+                    "`base` names this experiment file itself",
+                    Some("a base file holds only parameter sections, e.g. base/paper.yaml".into()),
+                ));
+            }
+            Ok(bpath)
+        }
+    }
 }
 
 /// Every leaf of the merged parameters, with its origin.

@@ -6,6 +6,11 @@ use super::{Experiment, InputError, Item};
 use crate::units;
 use serde::de::DeserializeOwned;
 
+/// The highest degree of a polynomial fit (docs/experiments.md, "Limits").
+pub const MAX_FIT_DEGREE: u32 = 12;
+/// The longest list of values in an output or claim field (docs/experiments.md, "Limits").
+pub const MAX_ITEM_LIST: usize = 100;
+
 /// The checks of one item (`outputs[i]` or `claims[i]`) of an experiment.
 pub struct ItemCheck<'a> {
     pub exp: &'a Experiment,
@@ -202,11 +207,35 @@ impl<'a> ItemCheck<'a> {
         Ok(units::percent(t))
     }
 
+    /// The degree of a polynomial fit, in [1, [`MAX_FIT_DEGREE`]].
+    pub fn degree(&self, d: u32, name: &str) -> Result<u32, InputError> {
+        self.int(
+            d,
+            name,
+            1,
+            MAX_FIT_DEGREE,
+            "; a higher degree only fits the noise",
+        )
+    }
+
+    /// A list of at most [`MAX_ITEM_LIST`] values.
+    pub fn list_len(&self, n: usize, name: &str) -> Result<(), InputError> {
+        if n > MAX_ITEM_LIST {
+            return Err(self.err(
+                name,
+                format!("{n} values are more than the {MAX_ITEM_LIST} this list may hold"),
+                Some("give fewer values, or split the output in several".into()),
+            ));
+        }
+        Ok(())
+    }
+
     /// A non-empty list of CLP values in %, as fractions of the path length.
     pub fn crack_fractions(&self, v: &[f64], name: &str) -> Result<Vec<f64>, InputError> {
         if v.is_empty() {
             return Err(self.err(name, "the list is empty", None));
         }
+        self.list_len(v.len(), name)?;
         v.iter()
             .enumerate()
             .map(|(i, &p)| {

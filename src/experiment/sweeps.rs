@@ -63,6 +63,7 @@ pub(super) fn convert_sweeps(
                     Some(format!("pinion teeth are numbered 1…{z}")),
                 ));
             }
+            check_cases(ctx, sc.clp_percent.len(), &format!("{f}.clp_percent"))?;
             if sc.clp_percent.first() != Some(&0.0) {
                 return Err(ctx.err(
                     &format!("{f}.clp_percent"),
@@ -105,8 +106,7 @@ pub(super) fn convert_sweeps(
                     let q = clp(v, &format!("{f}.clp_percent"))?;
                     let n = sc.max_cracked_teeth.unwrap_or(7);
                     let spacing = if sc.number == 1 { 2 } else { 1 };
-                    let last_tooth = 1 + spacing * n.saturating_sub(1);
-                    if n < 1 || last_tooth > z {
+                    if n < 1 || last_tooth(spacing, n) > u64::from(z) {
                         return Err(ctx.err(
                             &format!("{f}.max_cracked_teeth"),
                             format!(
@@ -166,8 +166,7 @@ pub(super) fn convert_sweeps(
                     ctx.check_num(step, &format!("{f}.step_percent"), 0.0, 100.0, true)?;
                     let n = sc.cases.unwrap_or(10);
                     let spacing = if sc.number == 3 { 2 } else { 1 };
-                    let last_tooth = 1 + spacing * n.saturating_sub(1);
-                    if n < 1 || last_tooth > z || step * n as f64 > 100.0 {
+                    if n < 1 || last_tooth(spacing, n) > u64::from(z) || step * n as f64 > 100.0 {
                         return Err(ctx.err(&format!("{f}.cases"), format!("{n} cases do not fit scenario {} on {z} teeth with a {step} % step", sc.number), Some("the last case needs tooth #(1 + spacing·(cases−1)) ≤ Z and cases × step ≤ 100 %".into())));
                     }
                     let cases = (0..=n)
@@ -222,6 +221,7 @@ pub(super) fn convert_sweeps(
                     Some("case 0 must be the healthy reference: `- {label: healthy}`".into()),
                 ));
             }
+            check_cases(ctx, list.len(), &f)?;
             let mut cases = Vec::new();
             for (k, c) in list.iter().enumerate() {
                 let cf = format!("{f}[{k}]");
@@ -269,9 +269,13 @@ pub(super) fn convert_sweeps(
                     return Err(ctx.err(&cf, "case 0 must be healthy: it is the reference of every residual and % change", Some("put `- {label: healthy}` first".into())));
                 }
                 if let Some(x) = c.x
-                    && !x.is_finite()
+                    && !(x.abs() <= MAX_ABS_X)
                 {
-                    return Err(ctx.err(&format!("{cf}.x"), "x must be a finite number", None));
+                    return Err(ctx.err(
+                        &format!("{cf}.x"),
+                        format!("x = {x} is not a number within ±{MAX_ABS_X:e}"),
+                        Some("x is the case's position on trend axes and fits, e.g. a CLP in % or a case number".into()),
+                    ));
                 }
                 cases.push(Case {
                     label: c.label.clone().unwrap_or_else(|| {
@@ -295,4 +299,25 @@ pub(super) fn convert_sweeps(
         });
     }
     Ok(out)
+}
+
+/// The most cases of one sweep (see docs/experiments.md, "Limits").
+pub const MAX_CASES_PER_SWEEP: usize = 10_000;
+/// The largest |x| of an explicit case: trend axes and polynomial fits stay finite.
+pub const MAX_ABS_X: f64 = 1e6;
+
+/// The tooth of the last cracked tooth of a scenario, 1 + spacing·(n − 1), without overflow.
+fn last_tooth(spacing: u32, n: u32) -> u64 {
+    1 + u64::from(spacing) * u64::from(n.saturating_sub(1))
+}
+
+fn check_cases(ctx: &Locator, n: usize, field: &str) -> Result<(), InputError> {
+    if n > MAX_CASES_PER_SWEEP {
+        return Err(ctx.err(
+            field,
+            format!("{n} cases are more than the {MAX_CASES_PER_SWEEP} a sweep may have"),
+            Some("split the sweep, or use fewer, coarser steps".into()),
+        ));
+    }
+    Ok(())
 }

@@ -237,7 +237,12 @@ impl<'a> StudyData<'a> {
         let n = clean.first().map(|c| c.len()).unwrap_or(0);
         let analyzer = SpectrumAnalyzer::new(n, exp.simulation.sample_rate)
             .map_err(|e| StudyError::Signal(e.to_string()))?;
-        let snr = exp.simulation.snr_db;
+        // `snr_db: .inf` means no noise (docs/experiments.md): at the largest finite SNR,
+        // 10^(SNR/10) overflows, σ = 0 and the noise step adds exactly zero
+        let snr = match exp.simulation.snr_db {
+            f64::INFINITY => f64::MAX,
+            snr => snr,
+        };
         let seed = exp.simulation.seed;
         let mut signals = Vec::new();
         for (s, row) in case_response.iter().enumerate() {

@@ -40,7 +40,7 @@ impl ClaimKind for Fit {
         let s = cx.sweep(&raw.sweep, "sweep")?;
         let a = cx.case(s, raw.from_case.unwrap_or(0), "from_case")?;
         let n = cx.exp.sweeps[s].cases.len() - a;
-        let degree = raw.degree;
+        let degree = cx.degree(raw.degree, "degree")?;
         if degree as usize + 1 >= n {
             return Err(cx.err(
                 "degree",

@@ -40,6 +40,8 @@ impl Kind for ContactRatioStudy {
                 None,
             ));
         }
+        cx.list_len(raw.pinion_teeth.len(), "pinion_teeth")?;
+        cx.list_len(raw.gear_ratios.len(), "gear_ratios")?;
         for (k, &zp) in raw.pinion_teeth.iter().enumerate() {
             cx.int(zp, &format!("pinion_teeth[{k}]"), 5, 1000, "")?;
         }

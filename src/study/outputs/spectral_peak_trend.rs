@@ -54,6 +54,7 @@ impl Kind for SpectralPeakTrend {
     fn validate(raw: Raw, cx: &ItemCheck) -> Result<Self, InputError> {
         let ss = cx.sweeps(&raw.sweeps, "sweeps")?;
         if let Some(d) = raw.fit_degree {
+            cx.degree(d, "fit_degree")?;
             let sweeps = &cx.exp.sweeps;
             let min_cases = ss.iter().map(|&s| sweeps[s].cases.len()).min().unwrap_or(0) as u32;
             if d >= min_cases {
