@@ -269,7 +269,7 @@ pub(super) fn convert_sweeps(
                     return Err(ctx.err(&cf, "case 0 must be healthy: it is the reference of every residual and % change", Some("put `- {label: healthy}` first".into())));
                 }
                 if let Some(x) = c.x
-                    && !(x.abs() <= MAX_ABS_X)
+                    && (x.is_nan() || x.abs() > MAX_ABS_X)
                 {
                     return Err(ctx.err(
                         &format!("{cf}.x"),

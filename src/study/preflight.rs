@@ -44,7 +44,32 @@ pub fn models(exp: &Experiment, mesh: &MeshGeometry, needs: &Needs) -> Result<()
     })?;
     cracks(exp, &model, needs)?;
     if needs.dynamics {
+        simulation_budget(exp)?;
         sampling(exp, mesh, &model)?;
+    }
+    Ok(())
+}
+
+/// The most kept samples over all simulations of one experiment (distinct crack states × kept
+/// record): about 50 bytes of signals, spectra and indicators per sample, so ≈ 0.5 GB
+/// (docs/experiments.md, "Limits").
+pub const MAX_SIMULATED_SAMPLES: f64 = 1e7;
+
+/// Every simulation's record is held until the analysis: their total is bounded.
+fn simulation_budget(exp: &Experiment) -> Result<(), InputError> {
+    let sims = super::data::DistinctStates::of(exp).first.len();
+    let s = &exp.simulation;
+    let kept =
+        (s.sample_rate / exp.operating.shaft_frequency).round() * f64::from(s.kept_revolutions);
+    if sims as f64 * kept > MAX_SIMULATED_SAMPLES {
+        return Err(exp.error(
+            "sweeps",
+            format!(
+                "experiment `{}`: {sims} distinct crack cases × {kept} kept samples each are more than the {MAX_SIMULATED_SAMPLES:e} samples one experiment may simulate",
+                exp.id
+            ),
+            Some("use fewer cases, fewer kept_revolutions or a lower sample_rate_hz, or split the study into several experiments".into()),
+        ));
     }
     Ok(())
 }
