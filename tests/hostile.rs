@@ -258,7 +258,13 @@ fn counts_and_numbers_from_the_file_never_overflow() {
             "600 cases at 100 revolutions, the highest sample rate",
             format!(
                 "{HEAD}simulation: {{sample_rate_hz: 1000000, revolutions: 100, kept_revolutions: 20}}\nsweeps:\n  - id: clp\n    cases:\n      - {{label: h}}\n{}{OUT}",
-                (1..600).map(|i| format!("      - {{cracks: [{{tooth: {}, clp_percent: {}}}]}}\n", 1 + i % 25, 1 + i / 25)).collect::<String>()
+                (1..600)
+                    .map(|i| format!(
+                        "      - {{cracks: [{{tooth: {}, clp_percent: {}}}]}}\n",
+                        1 + i % 25,
+                        1 + i / 25
+                    ))
+                    .collect::<String>()
             ),
             vec!["exp.yaml:5", "sweeps", "samples"],
         ),

@@ -108,7 +108,21 @@ pub(super) fn read_text(path: &Path) -> Result<String, Problem> {
     if bytes.len() as u64 > MAX_FILE_BYTES {
         return Err(too_big(bytes.len() as u64));
     }
-    let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(&bytes);
+    decode(&bytes)
+}
+
+/// The text of a file's bytes: at most [`MAX_FILE_BYTES`], UTF-8, without a byte-order mark.
+pub(super) fn decode(bytes: &[u8]) -> Result<String, Problem> {
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(Problem::new(
+            format!(
+                "the file has {} bytes, more than the {MAX_FILE_BYTES} bytes an experiment file may have",
+                bytes.len()
+            ),
+            "experiment files are short; split the study into several files",
+        ));
+    }
+    let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
     match std::str::from_utf8(bytes) {
         Ok(s) => Ok(s.to_string()),
         Err(e) => {

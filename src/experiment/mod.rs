@@ -186,6 +186,17 @@ pub fn load(path: &Path) -> Result<Experiment, InputError> {
     read::load(path)
 }
 
+/// Merges, validates and converts an experiment from its text, as if read from `path` (which
+/// gives the id and the folder of its base file); the same limits as [`load`] apply.
+pub fn load_text(path: &Path, text: &str) -> Result<Experiment, InputError> {
+    read::load_text(path, text.to_string())
+}
+
+/// [`load_text`] from the bytes of a file (UTF-8, a byte-order mark dropped).
+pub fn load_bytes(path: &Path, bytes: &[u8]) -> Result<Experiment, InputError> {
+    read::load_text(path, read::decode(path, bytes)?)
+}
+
 /// The experiment files of a directory (`*.yaml`, `*.yml`, not recursive), sorted by name.
 pub fn discover(dir: &Path) -> Result<Vec<PathBuf>, InputError> {
     let entries = std::fs::read_dir(dir).map_err(|e| {

@@ -299,21 +299,31 @@ pub(super) fn yaml_error_in(path: &Path, text: &str, e: serde_yaml::Error) -> In
     })
 }
 
-/// The text of an experiment or base file, within the limits of [`super::input`].
+/// A problem of [`super::input`] in the file `path`.
+fn input_problem(path: &Path, p: super::input::Problem) -> InputError {
+    InputError::from(InputProblem {
+        file: path.to_path_buf(),
+        line: p.line,
+        column: p.column,
+        field: None,
+        message: p.message,
+        hint: p.hint,
+    })
+}
+
+/// The text of an experiment or base file, read within the limits of [`super::input`].
 fn read(path: &Path) -> Result<String, InputError> {
-    let problem = |p: super::input::Problem| {
-        InputError::from(InputProblem {
-            file: path.to_path_buf(),
-            line: p.line,
-            column: p.column,
-            field: None,
-            message: p.message,
-            hint: p.hint,
-        })
-    };
-    let text = super::input::read_text(path).map_err(problem)?;
-    super::input::check_text(&text).map_err(problem)?;
-    Ok(text)
+    super::input::read_text(path).map_err(|p| input_problem(path, p))
+}
+
+/// The text of a file's bytes (UTF-8, a byte-order mark dropped, at most the size limit).
+pub(super) fn decode(path: &Path, bytes: &[u8]) -> Result<String, InputError> {
+    super::input::decode(bytes).map_err(|p| input_problem(path, p))
+}
+
+/// The text within the nesting and alias-expansion limits of [`super::input`].
+fn check_text(path: &Path, text: &str) -> Result<(), InputError> {
+    super::input::check_text(text).map_err(|p| input_problem(path, p))
 }
 
 /// The 1-based line and column of the second key `key:` of the text (a duplicate field).
@@ -397,7 +407,12 @@ pub fn hint_names(given: &str, valid: &[&str]) -> String {
 }
 
 pub(super) fn load(path: &Path) -> Result<Experiment, InputError> {
-    let text = read(path)?;
+    load_text(path, read(path)?)
+}
+
+/// An experiment from its text, as if read from `path` (the id and the base file's folder).
+pub(super) fn load_text(path: &Path, text: String) -> Result<Experiment, InputError> {
+    check_text(path, &text)?;
     let raw: RawExperiment =
         serde_yaml::from_str(&text).map_err(|e| yaml_error_in(path, &text, e))?;
     let id = path
@@ -435,6 +450,7 @@ pub(super) fn load(path: &Path) -> Result<Experiment, InputError> {
             let bpath = base_path(&ctx, path, b)?;
             let exp_src = ctx.exp;
             let btext = read(&bpath)?;
+            check_text(&bpath, &btext)?;
             let braw: RawParams =
                 serde_yaml::from_str(&btext).map_err(|e| yaml_error_in(&bpath, &btext, e))?;
             (

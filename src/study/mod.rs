@@ -20,7 +20,7 @@ use crate::results::{Assumption, ExperimentResult, Flag, FlagLevel, ParameterRow
 use crate::units;
 use data::StudyData;
 use plan::Plan;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 /// Why an experiment could not be computed.
@@ -72,6 +72,14 @@ pub fn load_all(paths: &[PathBuf]) -> Result<Vec<Experiment>, InputError> {
         Plan::new(e)?;
     }
     Ok(exps)
+}
+
+/// What `check` does for one file's bytes, as if read from `path`: load, validate and preflight
+/// (the entry of the fuzz target, fuzz/fuzz_targets/load.rs).
+pub fn check_bytes(path: &Path, bytes: &[u8]) -> Result<Experiment, InputError> {
+    let exp = experiment::load_bytes(path, bytes)?;
+    Plan::new(&exp)?;
+    Ok(exp)
 }
 
 /// Number of simulations an experiment runs (one per distinct crack state), for progress bars.
