@@ -32,6 +32,8 @@ enum Command {
         #[command(flatten)]
         run: RunArgs,
     },
+    /// Print the JSON Schema of experiment files (for editors with a YAML language server).
+    Schema,
     /// Validate experiment files; writes nothing.
     Check {
         /// Experiment files.
@@ -87,6 +89,13 @@ fn main() -> ExitCode {
         Command::Run { files, run } => {
             let opts = run.options();
             app::run(&files, &opts).map(|s| print_summary(&s, &opts.out))
+        }
+        Command::Schema => {
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&gearcrack::study::schema()).unwrap_or_default()
+            );
+            Ok(())
         }
         Command::Check { files } => app::check(&files).map(|exps| {
             for e in exps {

@@ -100,7 +100,7 @@ impl CrackState {
 }
 
 /// Which limiting line bounds the effective section of a cracked tooth (spec §3.2) [U].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum CrackModel {
     /// Model A: line through the crack tip parallel to the centre line (Tian, Wu, Chen & Shao).
@@ -110,7 +110,7 @@ pub enum CrackModel {
 }
 
 /// Direction of the first crack segment from the top of the fillet (spec §3.1, N4) [U].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum CrackOrientation {
     /// Segment 1 runs towards the centre line and down towards the root (spec §3.1).
@@ -120,7 +120,7 @@ pub enum CrackOrientation {
 }
 
 /// How model A treats sections below the crack's lowest point (spec N3) [U].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum UncutSections {
     /// e(y) = min(h(y), h_q) on every section up to the contact point (spec §3.2 as written).
@@ -130,7 +130,7 @@ pub enum UncutSections {
 }
 
 /// Elastic idealisation of the tooth slice (spec §2.6) [U].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Elasticity {
     /// E as given (the PEM literature).
@@ -140,7 +140,7 @@ pub enum Elasticity {
 }
 
 /// How the root half angle θ_f of the fillet-foundation term is obtained (spec §2.4, N12) [U].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum RootAngle {
     /// θ_f = α2 + asin(ρ_f/(r_f+ρ_f)), from the circular-fillet geometry (spec §0.2).
@@ -150,7 +150,7 @@ pub enum RootAngle {
 }
 
 /// Which normal load the friction force uses (spec §4.3, P2) [U].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum FrictionLoad {
     /// F_f = μ · LSR · F_N with the static F_N (paper eq. (8)).
@@ -160,7 +160,7 @@ pub enum FrictionLoad {
 }
 
 /// The angle of the stiffness-ratio curve (paper Fig. 11, spec §2.8) [U].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum AngleRatio {
     /// θ = roll angle ε = α1 + α2, θ_max = ε_tip.
@@ -170,7 +170,7 @@ pub enum AngleRatio {
 }
 
 /// Initial conditions of the integration (spec §4.7) [U].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum InitialConditions {
     /// x = y = θ = 0, ẋ = ẏ = 0, nominal speeds.

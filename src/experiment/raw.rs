@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 macro_rules! section {
     ($(#[$meta:meta])* $name:ident { $($(#[$fmeta:meta])* $field:ident : $ty:ty),* $(,)? }) => {
         $(#[$meta])*
-        #[derive(Debug, Clone, Default, Deserialize, Serialize)]
+        #[derive(Debug, Clone, Default, Deserialize, Serialize, schemars::JsonSchema)]
         #[serde(deny_unknown_fields)]
         pub struct $name {
             $($(#[$fmeta])* #[serde(skip_serializing_if = "Option::is_none")] pub $field: Option<$ty>,)*
@@ -162,7 +162,7 @@ section_leaf!(
 );
 
 /// The parameter sections, shared by base files and experiments.
-#[derive(Debug, Clone, Default, Deserialize, Serialize)]
+#[derive(Debug, Clone, Default, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RawParams {
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -193,7 +193,7 @@ impl Merge for RawParams {
 }
 
 /// An experiment file.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RawExperiment {
     pub title: String,
@@ -210,9 +210,34 @@ pub struct RawExperiment {
     #[serde(default)]
     pub sweeps: Vec<RawSweep>,
     /// Interpreted by `study`, one kind at a time.
+    #[schemars(with = "Vec<RawItem>")]
     pub outputs: Vec<serde_yaml::Value>,
     #[serde(default)]
+    #[schemars(with = "Vec<RawItem>")]
     pub claims: Vec<serde_yaml::Value>,
+}
+
+/// An output or claim as the schema describes it: a mapping with a `kind` and an `id`; the fields
+/// of each kind are documented in docs/experiments.md and checked by `gearcrack check`.
+#[derive(schemars::JsonSchema)]
+#[allow(dead_code)]
+struct RawItem {
+    kind: String,
+    id: String,
+    #[serde(flatten)]
+    fields: std::collections::BTreeMap<String, serde_json::Value>,
+}
+
+/// The JSON Schema of an experiment file, from the same types as the loader (`gearcrack
+/// schema`); `output_kinds` and `claim_kinds` are the names of the kinds.
+pub fn schema(output_kinds: &[&str], claim_kinds: &[&str]) -> serde_json::Value {
+    let mut s = serde_json::to_value(schemars::schema_for!(RawExperiment)).unwrap_or_default();
+    for (list, kinds) in [("outputs", output_kinds), ("claims", claim_kinds)] {
+        if let Some(items) = s.pointer_mut(&format!("/properties/{list}/items")) {
+            *items = serde_json::json!({"allOf": [items.clone(), {"properties": {"kind": {"enum": kinds}}}]});
+        }
+    }
+    s
 }
 
 impl RawExperiment {
@@ -230,7 +255,7 @@ impl RawExperiment {
 }
 
 /// A named series of crack cases; exactly one of `single_crack`, `scenario`, `cases`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RawSweep {
     pub id: String,
@@ -242,7 +267,7 @@ pub struct RawSweep {
 }
 
 /// One tooth with a growing crack (paper Table 2).
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RawSingleCrack {
     #[serde(default = "one")]
@@ -255,7 +280,7 @@ fn one() -> u32 {
 }
 
 /// The paper's scenario generators (docs/model.md §3.4).
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RawScenario {
     /// 1…4.
@@ -271,7 +296,7 @@ pub struct RawScenario {
 }
 
 /// One explicit case.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RawCase {
     pub label: Option<String>,
@@ -281,7 +306,7 @@ pub struct RawCase {
 }
 
 /// One cracked tooth: `clp_percent` or `crack_length_mm`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RawCrack {
     pub tooth: u32,

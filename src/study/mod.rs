@@ -74,6 +74,11 @@ pub fn load_all(paths: &[PathBuf]) -> Result<Vec<Experiment>, InputError> {
     Ok(exps)
 }
 
+/// The JSON Schema of an experiment file (`gearcrack schema`, docs/experiment.schema.json).
+pub fn schema() -> serde_json::Value {
+    experiment::raw::schema(outputs::NAMES, claims::NAMES)
+}
+
 /// What `check` does for one file's bytes, as if read from `path`: load, validate and preflight
 /// (the entry of the fuzz target, fuzz/fuzz_targets/load.rs).
 pub fn check_bytes(path: &Path, bytes: &[u8]) -> Result<Experiment, InputError> {

@@ -72,7 +72,7 @@ macro_rules! registry {
         #[derive(Debug, Clone, PartialEq)]
         pub enum Check { $($ty($module::$ty),)* }
 
-        const NAMES: &[&str] = &[$(<$module::$ty as ClaimKind>::NAME,)*];
+        pub(super) const NAMES: &[&str] = &[$(<$module::$ty as ClaimKind>::NAME,)*];
 
         fn parse_kind(item: &Item, cx: &ItemCheck) -> Result<(Head, Vec<Parsed<Check>>), InputError> {
             $(if item.kind == <$module::$ty as ClaimKind>::NAME {

@@ -77,7 +77,7 @@ macro_rules! registry {
         /// What a kind's analysis step produced.
         pub enum Analysed { $($ty(<$module::$ty as Kind>::Data),)* }
 
-        const NAMES: &[&str] = &[$(<$module::$ty as Kind>::NAME,)*];
+        pub(super) const NAMES: &[&str] = &[$(<$module::$ty as Kind>::NAME,)*];
 
         fn parse_kind(item: &Item, cx: &ItemCheck) -> Result<(Spec, Labels), InputError> {
             $(if item.kind == <$module::$ty as Kind>::NAME {
