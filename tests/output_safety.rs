@@ -80,6 +80,16 @@ fn assert_no_leftovers(dir: &Path) {
     assert!(left.is_empty(), "left behind: {left:?}");
 }
 
+/// `base/paper.yaml` in `dir`, for experiment files written there (`base: base/paper.yaml`).
+fn with_base(dir: &Path) {
+    std::fs::create_dir_all(dir.join("base")).unwrap();
+    std::fs::copy(
+        root().join("experiments/base/paper.yaml"),
+        dir.join("base/paper.yaml"),
+    )
+    .unwrap();
+}
+
 /// A directory of user files that must survive.
 fn user_files(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
     std::fs::create_dir_all(dir.join("src")).unwrap();
@@ -153,12 +163,12 @@ fn a_previous_report_and_an_empty_directory_are_replaced_cleanly() {
     assert!(out.join("figures/small/trend.svg").is_file());
     // a different experiment: the old figures go, the new ones come
     let other = dir.path().join("other.yaml");
+    with_base(dir.path());
     std::fs::write(
         &other,
-        std::fs::read_to_string(small()).unwrap().replace(
-            "../../experiments/",
-            &format!("{}/experiments/", root().display()),
-        ),
+        std::fs::read_to_string(small())
+            .unwrap()
+            .replace("../../experiments/", ""),
     )
     .unwrap();
     let o = run_to(&[&other], &out, None);
@@ -166,7 +176,7 @@ fn a_previous_report_and_an_empty_directory_are_replaced_cleanly() {
     assert_whole_report(&out);
     assert!(!out.join("figures/small").exists());
     assert!(out.join("figures/other/trend.svg").is_file());
-    assert_eq!(names(dir.path()), ["other.yaml", "report"]);
+    assert_eq!(names(dir.path()), ["base", "other.yaml", "report"]);
     // a file the user put into the report makes it a directory gearcrack may not replace
     std::fs::write(out.join("notes.txt"), "mine").unwrap();
     let o = run_to(&[&small()], &out, None);
@@ -206,15 +216,15 @@ fn stale_temporary_directories_of_dead_runs_are_cleaned() {
 /// An experiment that takes a few seconds (100 revolutions of 23 cases on one thread).
 fn slow_experiment(dir: &Path) -> PathBuf {
     let p = dir.join("slow.yaml");
+    with_base(dir);
     let clp: Vec<String> = (0..23).map(|i| (2 * i).to_string()).collect();
     std::fs::write(
         &p,
         format!(
-            "title: slow\nbase: {}/experiments/base/paper.yaml\n\
+            "title: slow\nbase: base/paper.yaml\n\
              simulation: {{revolutions: 100, kept_revolutions: 2}}\n\
              sweeps:\n  - id: clp\n    single_crack: {{clp_percent: [{}]}}\n\
              outputs:\n  - {{kind: time_signal, id: a, sweep: clp, case: 1, signal: residual}}\n",
-            root().display(),
             clp.join(", ")
         ),
     )
@@ -354,10 +364,8 @@ fn check_shows_control_characters_of_a_title_escaped() {
             "title: \"Small test study: <b>three</b> cracks & a spectrum\"",
             "title: \"red \\e[31mtext\\e[0m, bell \\a, return \\r, C1 \\x9b\"",
         )
-        .replace(
-            "../../experiments/",
-            &format!("{}/experiments/", root().display()),
-        );
+        .replace("../../experiments/", "");
+    with_base(dir.path());
     std::fs::write(&f, text).unwrap();
     let o = bin().arg("check").arg(&f).output().unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
