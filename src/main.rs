@@ -98,15 +98,22 @@ fn main() -> ExitCode {
             Ok(())
         }
         Command::Check { files } => app::check(&files).map(|exps| {
-            for e in exps {
+            for (e, warnings) in exps {
                 println!(
                     "ok: {} — {} ({} sweeps, {} outputs, {} claims)",
                     printable(&e.source.display().to_string()),
                     printable(&e.title),
                     e.sweeps.len(),
                     e.outputs.len(),
-                    e.claims.len()
+                    gearcrack::study::claim_count(&e)
                 );
+                for w in warnings {
+                    println!(
+                        "warning: {}: {}",
+                        printable(&e.source.display().to_string()),
+                        printable(&w)
+                    );
+                }
             }
         }),
     };

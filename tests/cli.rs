@@ -126,6 +126,9 @@ fn rejected(body: &str, field: &str, line: usize) -> String {
     stderr(&bin().arg("check").arg(&f).output().unwrap())
 }
 
+/// Every rejection site is covered in process by tests/rejections.rs; here a few, end to end,
+/// for the exit code, the single message and nothing written: a YAML error, a range error, an
+/// output reference and a preflight check of the physical models.
 #[test]
 fn bad_input_gives_one_located_message_with_a_hint() {
     let e = rejected(
@@ -135,95 +138,88 @@ fn bad_input_gives_one_located_message_with_a_hint() {
     );
     assert!(e.contains("did you mean `module_mm`"), "{e}");
     let e = rejected(
-        &GOOD.replace("title: t", "title: t\nsimulation:\n  revolutions: three"),
-        "simulation.revolutions",
-        3,
-    );
-    assert!(e.contains("invalid type"), "{e}");
-    let e = rejected(
-        &GOOD.replace("title: t", "title: t\ngear_pair:\n  module_mm: -2"),
-        "gear_pair.module_mm",
-        3,
-    );
-    assert!(e.contains("valid range"), "{e}");
-    let e = rejected(
         &GOOD.replace("[0, 45]", "[0, 145]"),
         "sweeps[0].single_crack.clp_percent[1]",
         5,
     );
     assert!(e.contains("[0, 100]"), "{e}");
-    let e = rejected(
-        &GOOD.replace("title: t", "title: t\nsimulation:\n  kept_revolutions: 3"),
-        "simulation.kept_revolutions",
-        3,
-    );
-    assert!(e.contains("fewer than the 3 simulated"), "{e}");
     let e = rejected(&GOOD.replace("case: 1", "case: 7"), "outputs[0].case", 7);
     assert!(e.contains("cases are numbered 0…1"), "{e}");
-    let e = rejected(
-        &GOOD.replace("sweep: clp", "sweep: cpl"),
-        "outputs[0].sweep",
-        7,
-    );
-    assert!(e.contains("defined sweeps: clp"), "{e}");
-    let e = rejected(
-        &GOOD.replace("kind: time_signal", "kind: time_signl"),
-        "outputs[0].kind",
-        7,
-    );
-    assert!(e.contains("did you mean `time_signal`"), "{e}");
-    let e = rejected(
-        &GOOD.replace("title: t", "title: t\nmodel:\n  crack_model: diagonal"),
-        "model.crack_model",
-        3,
-    );
-    assert!(e.contains("parallel, oblique"), "{e}");
-    // a crack the parallel model cannot represent, beyond CLP ≈ 70 %
-    let e = rejected(&GOOD.replace("[0, 45]", "[0, 80]"), "sweeps[0]", 4);
-    assert!(e.contains("CLP 80"), "{e}");
-    // the sampling must resolve the highest natural frequency
+    // the sampling must resolve the highest natural frequency (study preflight)
     let e = rejected(
         &GOOD.replace("title: t", "title: t\nsimulation:\n  sample_rate_hz: 40000"),
         "simulation.sample_rate_hz",
         3,
     );
     assert!(e.contains("Hz"), "{e}");
-    // too few teeth, and a contact ratio of 2 or more
-    let e = rejected(
-        &GOOD.replace("title: t", "title: t\ngear_pair:\n  pinion:\n    teeth: 12"),
-        "gear_pair.pinion",
-        4,
-    );
-    assert!(e.contains("too few"), "{e}");
-    let e = rejected(
-        &GOOD.replace("title: t", "title: t\ngear_pair:\n  addendum_coefficient: 1.25\n  pinion: {teeth: 40}\n  gear: {teeth: 80}"),
-        "gear_pair",
-        3,
-    );
-    assert!(e.contains("contact ratio") && e.contains("≥ 2"), "{e}");
 }
 
 #[test]
-fn custom_cases_are_checked() {
-    let body = |cracks: &str| {
+fn other_gear_pairs_are_accepted_and_flagged() {
+    let dir = tempfile::tempdir().unwrap();
+    let pair = |z1: u32, z2: u32, extra: &str| {
         format!(
-            "title: t\nbase: base/paper.yaml\nsweeps:\n  - id: c\n    cases:\n      - {{label: healthy}}\n      - {{label: x, cracks: {cracks}}}\noutputs:\n  - {{kind: crack_cases, id: t, sweep: c}}\n"
+            "title: t\nbase: base/paper.yaml\ngear_pair:\n  {extra}\n  pinion: {{teeth: {z1}}}\n  gear: {{teeth: {z2}}}\nsweeps:\n  - id: clp\n    single_crack: {{clp_percent: [0, 25]}}\noutputs:\n  - {{kind: mesh_stiffness, id: k, sweep: clp, cases: [0, 1]}}\n  - {{kind: iso_6336_stiffness, id: iso}}\n"
         )
     };
-    let e = rejected(
-        &body("[{tooth: 26, clp_percent: 10}]"),
-        "sweeps[0].cases[1].cracks[0].tooth",
-        7,
+    for (z1, z2, extra) in [
+        (25, 35, "module_mm: 2.0"),
+        (20, 40, "module_mm: 2.0"),
+        (31, 43, "module_mm: 2.5\n  face_width_mm: 25.0"),
+    ] {
+        let f = experiment_file(dir.path(), "p.yaml", &pair(z1, z2, extra));
+        let o = bin().arg("check").arg(&f).output().unwrap();
+        assert!(o.status.success(), "{z1}/{z2}: {}", stderr(&o));
+        assert!(!String::from_utf8_lossy(&o.stdout).contains("warning"));
+    }
+    // 19/30 at m = 3.2 mm: h_fi = 10, outside the Sainsot fit: a warning line, exit 0
+    let f = experiment_file(dir.path(), "p.yaml", &pair(19, 30, "module_mm: 3.2"));
+    let o = bin().arg("check").arg(&f).output().unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.lines().any(|l| l.starts_with("warning: ")
+            && l.contains("foundation ratio h_fi = r_f/r_int = 10.000")
+            && l.contains("1.4–7")),
+        "{out}"
     );
-    assert!(e.contains("1…25"), "{e}");
-    let e = rejected(
-        &body("[{tooth: 2, clp_percent: 10}, {tooth: 2, clp_percent: 5}]"),
-        "sweeps[0].cases[1].cracks[1].tooth",
-        7,
+    // and the run carries it into results.json
+    let dest = dir.path().join("out");
+    let o = bin()
+        .arg("run")
+        .arg(&f)
+        .arg("--out")
+        .arg(&dest)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let json = std::fs::read_to_string(dest.join("results.json")).unwrap();
+    assert!(
+        json.contains("h_fi = r_f/r_int = 10.000"),
+        "flag in results.json"
     );
-    assert!(e.contains("twice"), "{e}");
-    let e = rejected(&body("[{tooth: 2}]"), "sweeps[0].cases[1].cracks[0]", 7);
-    assert!(e.contains("clp_percent"), "{e}");
+    let html = std::fs::read_to_string(dest.join("index.html")).unwrap();
+    assert!(
+        html.contains("h_fi = r_f&#x2f;r_int = 10.000"),
+        "flag in the report"
+    );
+    assert!(
+        html.contains("model.root_fillet"),
+        "the report states the fillet"
+    );
+    // 12 teeth: refused with the circular fillet, modelled with the rack-cut one
+    let f = experiment_file(
+        dir.path(),
+        "p.yaml",
+        &pair(12, 30, "module_mm: 2.0")
+            .replace(
+                "title: t\n",
+                "title: t\nmodel: {root_fillet: rack_generated}\n",
+            )
+            .replace("{teeth: 12}", "{teeth: 12, backup_ratio: 0.5}"),
+    );
+    let o = bin().arg("check").arg(&f).output().unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
 }
 
 #[test]
@@ -350,7 +346,12 @@ fn the_page_escapes_text_from_yaml_and_names_paper_figures() {
     );
     assert!(html.contains("cf. paper Fig. 22f"));
     assert!(html.contains("cf. paper Table 2"));
-    assert_eq!(html.matches("<svg").count(), 3, "one inline SVG per figure");
+    // one inline figure SVG each (its series sit in a nested <svg class="data">)
+    assert_eq!(
+        html.matches("<svg width=").count(),
+        3,
+        "one inline SVG per figure"
+    );
     assert!(html.contains(&format!("gearcrack {}", env!("CARGO_PKG_VERSION"))));
     // the SVG files escape it too
     let svg = std::fs::read_to_string(out.join("figures/small/trend.svg")).unwrap();

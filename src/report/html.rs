@@ -1,13 +1,25 @@
 //! The HTML page: view structs that hold only formatted strings, rendered by minijinja from
 //! `templates/index.html` (compiled in). The template formats nothing and escapes all text.
+//!
+//! Arrangement is decided here, never numbers: a table whose id extends a figure's id is
+//! printed under that figure ("values behind Figure 3.7"); a table identical to one printed
+//! earlier becomes a link to it; parameters and assumptions shared by every experiment go to
+//! one appendix and each section lists only what it changes.
 
 use crate::format;
 use crate::paths;
-use crate::results::{Cell, ExperimentResult, FlagLevel, StudyResults, Verdict};
+use crate::results::{
+    Cell, Claim, ClaimNumber, ExperimentResult, FlagLevel, StudyResults, Table, Verdict,
+};
 use minijinja::{Environment, Value};
 use serde::Serialize;
+use std::collections::BTreeMap;
 
 const TEMPLATE: &str = include_str!("../../templates/index.html");
+
+/// The paper, as the page cites it.
+const CITATION: &str = "A. S. Mohamed, S. Sassi, M. R. Paurobally, “Model-Based Analysis of Spur Gears’ Dynamic Behavior in the Presence of Multiple Cracks”, Shock and Vibration 2018, Article 1913289, CC BY 4.0";
+const DOI: &str = "10.1155/2018/1913289";
 
 /// What the footer states about the run.
 #[derive(Debug, Clone)]
@@ -20,11 +32,37 @@ pub struct RunMeta {
 #[derive(Serialize)]
 struct PageView {
     title: String,
-    subtitle: String,
+    citation: String,
+    doi: String,
+    doi_href: String,
     intro: Vec<String>,
     score: String,
+    nav: Vec<NavSection>,
+    paper_map: Vec<MapRow>,
     experiments: Vec<ExperimentView>,
+    shared_parameters: Vec<RowView>,
+    shared_assumptions: Vec<RowView>,
     footer: String,
+}
+
+#[derive(Serialize)]
+struct NavSection {
+    anchor: String,
+    label: String,
+    items: Vec<NavItem>,
+}
+
+#[derive(Serialize)]
+struct NavItem {
+    anchor: String,
+    label: String,
+}
+
+/// One paper figure or table and where the report shows it.
+#[derive(Serialize)]
+struct MapRow {
+    paper: String,
+    links: Vec<NavItem>,
 }
 
 #[derive(Serialize)]
@@ -34,12 +72,17 @@ struct ExperimentView {
     title: String,
     description: Vec<String>,
     source: String,
-    counts: String,
     score: String,
     flags: Vec<FlagView>,
     figures: Vec<FigureView>,
     tables: Vec<TableView>,
     claims: Vec<ClaimView>,
+    /// The printed numbers of panel figures, as a matrix coloured by deviation.
+    number_matrices: Vec<MatrixView>,
+    /// The other printed numbers, one row each.
+    numbers: Vec<NumberView>,
+    numbers_score: String,
+    conclusions_score: String,
     assumptions: Vec<RowView>,
     parameters: Vec<RowView>,
 }
@@ -60,6 +103,52 @@ struct FigureView {
     svg_href: String,
     csv_href: String,
     notes: Vec<String>,
+    x_label: String,
+    y_label: String,
+    tables: Vec<TableView>,
+    /// Opens or closes a grid of panels (the panels of one paper figure).
+    grid_open: bool,
+    grid_close: bool,
+    in_grid: bool,
+    /// After the last panel: the paper's printed numbers beside ours.
+    matrix: Option<MatrixView>,
+}
+
+/// Paper, ours and the difference for the numbers printed under the panels of a figure.
+#[derive(Serialize, Clone)]
+struct MatrixView {
+    caption: String,
+    columns: Vec<String>,
+    rows: Vec<MatrixRow>,
+    rule: String,
+}
+
+#[derive(Serialize, Clone)]
+struct MatrixRow {
+    label: String,
+    anchor: String,
+    cells: Vec<MatrixCell>,
+}
+
+#[derive(Serialize, Clone)]
+struct MatrixCell {
+    paper: String,
+    ours: String,
+    delta: String,
+    class: &'static str,
+}
+
+/// One printed number of the paper beside ours.
+#[derive(Serialize)]
+struct NumberView {
+    statement: String,
+    figure_href: Option<String>,
+    paper: String,
+    ours: String,
+    delta: String,
+    class: &'static str,
+    verdict: &'static str,
+    reason: String,
 }
 
 #[derive(Serialize)]
@@ -77,18 +166,23 @@ struct TableView {
     columns: Vec<String>,
     rows: Vec<Vec<CellView>>,
     notes: Vec<String>,
+    /// Set when the same table is printed earlier: its label and anchor.
+    same_as: Option<NavItem>,
 }
 
 #[derive(Serialize)]
 struct ClaimView {
     statement: String,
     paper_figure: Option<String>,
+    figure_href: Option<String>,
     paper_value: String,
     observed: String,
+    /// The start of a long piece of evidence (the whole of it folds out).
+    observed_short: Option<String>,
     verdict: &'static str,
 }
 
-#[derive(Serialize)]
+#[derive(Serialize, Clone, PartialEq)]
 struct RowView {
     field: String,
     value: String,
@@ -96,7 +190,7 @@ struct RowView {
     meaning: String,
 }
 
-fn score(claims: &[crate::results::Claim]) -> String {
+fn score(claims: &[Claim]) -> String {
     let agree = claims
         .iter()
         .filter(|c| c.verdict == Verdict::Agrees)
@@ -112,18 +206,418 @@ fn score(claims: &[crate::results::Claim]) -> String {
     }
 }
 
+/// "17 of 30 reproduce": how many of the claims agree.
+fn score_of<'a>(claims: impl Iterator<Item = &'a Claim>, agree_word: &str) -> String {
+    let (mut n, mut agree) = (0, 0);
+    for c in claims {
+        n += 1;
+        agree += usize::from(c.verdict == Verdict::Agrees);
+    }
+    if n == 0 {
+        String::new()
+    } else {
+        format!("{agree} of {n} {agree_word}")
+    }
+}
+
+/// The colour class of a deviation, by its tolerance: within half, within, within twice, beyond.
+fn deviation_class(n: &ClaimNumber) -> &'static str {
+    let r = n.deviation_percent.abs() / n.tolerance_percent.max(f64::MIN_POSITIVE);
+    if r <= 0.5 {
+        "dev0"
+    } else if r <= 1.0 {
+        "dev1"
+    } else if r <= 2.0 {
+        "dev2"
+    } else {
+        "dev3"
+    }
+}
+
+/// A number with its unit ("1.75 µm", "2.87").
+fn with_unit(v: f64, unit: &str) -> String {
+    if unit.is_empty() {
+        format::sig(v, 3)
+    } else {
+        format!("{} {unit}", format::sig(v, 3))
+    }
+}
+
+/// The short label of a claim: its statement without the figure reference and the quantity.
+fn claim_label(c: &Claim) -> String {
+    let s = c.statement.split(" — ").next().unwrap_or(&c.statement);
+    match s.find(" (Fig") {
+        Some(i) => s[..i].to_string(),
+        None => s.to_string(),
+    }
+}
+
+fn number_view(c: &Claim, figure_href: Option<String>) -> NumberView {
+    let n = c.number.as_ref().expect("a number claim");
+    let within = if c.verdict == Verdict::Agrees {
+        "within"
+    } else {
+        "beyond"
+    };
+    NumberView {
+        statement: c.statement.clone(),
+        figure_href,
+        paper: with_unit(n.paper, &n.unit),
+        ours: with_unit(n.ours, &n.unit),
+        delta: format::percent(n.deviation_percent),
+        class: deviation_class(n),
+        verdict: verdict_word(c.verdict),
+        reason: format!(
+            "{} from the paper, {within} ±{} %",
+            format::percent(n.deviation_percent),
+            format::sig(n.tolerance_percent, 3)
+        ),
+    }
+}
+
+fn verdict_word(v: Verdict) -> &'static str {
+    match v {
+        Verdict::Agrees => "agrees",
+        Verdict::Differs => "differs",
+    }
+}
+
+fn empty_cell() -> MatrixCell {
+    MatrixCell {
+        paper: String::new(),
+        ours: String::new(),
+        delta: String::new(),
+        class: "",
+    }
+}
+
+/// The printed numbers of each panel figure (at least two panels): one row per panel, one
+/// column per quantity, keyed by the paper figure number ("22").
+fn number_matrices(e: &ExperimentResult, figures: &[FigureView]) -> Vec<(String, MatrixView)> {
+    let mut out: Vec<(String, MatrixView)> = Vec::new();
+    for c in &e.claims {
+        let (Some(n), Some(paper)) = (&c.number, c.paper_figure.as_deref()) else {
+            continue;
+        };
+        let Some(panel) = super::panel_of(Some(paper)) else {
+            continue;
+        };
+        let k = match out.iter().position(|(p, _)| p == panel) {
+            Some(k) => k,
+            None => {
+                out.push((
+                    panel.to_string(),
+                    MatrixView {
+                        caption: format!(
+                            "Paper Fig. {panel}: the values printed under its panels beside ours"
+                        ),
+                        columns: Vec::new(),
+                        rows: Vec::new(),
+                        rule: String::new(),
+                    },
+                ));
+                out.len() - 1
+            }
+        };
+        let m = &mut out[k].1;
+        if !m.columns.contains(&n.quantity) {
+            m.columns.push(n.quantity.clone());
+        }
+        let col = m.columns.iter().position(|q| *q == n.quantity).unwrap_or(0);
+        let label = format!("{paper}: {}", claim_label(c));
+        let anchor = e
+            .figures
+            .iter()
+            .zip(figures)
+            .find(|(f, _)| f.paper_figure.as_deref() == Some(paper))
+            .map(|(_, v)| v.anchor.clone())
+            .unwrap_or_default();
+        let row = match m.rows.iter().position(|r| r.label == label) {
+            Some(r) => r,
+            None => {
+                m.rows.push(MatrixRow {
+                    label,
+                    anchor,
+                    cells: Vec::new(),
+                });
+                m.rows.len() - 1
+            }
+        };
+        let cells = &mut m.rows[row].cells;
+        while cells.len() <= col {
+            cells.push(empty_cell());
+        }
+        cells[col] = MatrixCell {
+            paper: with_unit(n.paper, &n.unit),
+            ours: with_unit(n.ours, &n.unit),
+            delta: format::percent(n.deviation_percent),
+            class: deviation_class(n),
+        };
+        m.rule = format!(
+            "Colour: the deviation within half the tolerance of ±{} % (dark green), within it (light green), within twice it (orange), beyond (red).",
+            format::sig(n.tolerance_percent, 3)
+        );
+    }
+    out.retain(|(_, m)| m.rows.len() >= 2);
+    for (_, m) in &mut out {
+        let width = m.columns.len();
+        for r in &mut m.rows {
+            r.cells.resize_with(width, empty_cell);
+        }
+    }
+    out
+}
+
 fn paper_ref(kind: &str, v: &Option<String>) -> Option<String> {
     v.as_ref().map(|n| format!("{kind} {n}"))
 }
 
-fn experiment_view(n: usize, e: &ExperimentResult, svgs: &[String]) -> ExperimentView {
-    let figures = e
+/// The part of a title a listing shows: before the details in parentheses or after a dash.
+fn short(title: &str) -> String {
+    let t = title.split(" — ").next().unwrap_or(title);
+    let t = match t.find(" (") {
+        Some(i) if i > 12 => &t[..i],
+        _ => t,
+    };
+    t.trim_end_matches([':', ',', ' ']).to_string()
+}
+
+fn figure_anchor(e: &ExperimentResult, id: &str) -> String {
+    format!("fig-{}--{id}", e.id)
+}
+
+fn table_anchor(e: &ExperimentResult, id: &str) -> String {
+    format!("tab-{}--{id}", e.id)
+}
+
+/// The figure a table belongs to: the figure whose id the table's id equals or extends
+/// (`fig23-trend-values` → `fig23-trend`), the longest such id.
+fn owner_figure(e: &ExperimentResult, table_id: &str) -> Option<usize> {
+    e.figures
+        .iter()
+        .enumerate()
+        .filter(|(_, f)| {
+            table_id == f.id
+                || table_id
+                    .strip_prefix(f.id.as_str())
+                    .is_some_and(|rest| rest.starts_with('-'))
+        })
+        .max_by_key(|(_, f)| f.id.len())
+        .map(|(k, _)| k)
+}
+
+/// Identity of a table's content, for printing a repeated table only once.
+fn table_key(t: &Table) -> String {
+    format!("{:?}|{:?}", t.columns, t.rows)
+}
+
+fn cells(t: &Table) -> Vec<Vec<CellView>> {
+    t.rows
+        .iter()
+        .map(|r| {
+            r.iter()
+                .map(|c| match c {
+                    Cell::Number(v) => CellView {
+                        text: format::num(*v),
+                        class: "num",
+                    },
+                    Cell::Text(s) => CellView {
+                        text: s.clone(),
+                        class: "text",
+                    },
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Tables already printed on the page, by content: their label and anchor.
+type Printed = BTreeMap<String, NavItem>;
+
+fn table_view(
+    e: &ExperimentResult,
+    t: &Table,
+    label: String,
+    owner: Option<&str>,
+    printed: &mut Printed,
+) -> TableView {
+    let anchor = table_anchor(e, &t.id);
+    let key = table_key(t);
+    let same_as = printed.get(&key).map(|n| NavItem {
+        anchor: n.anchor.clone(),
+        label: n.label.clone(),
+    });
+    if same_as.is_none() {
+        printed.insert(
+            key,
+            NavItem {
+                anchor: anchor.clone(),
+                label: label.clone(),
+            },
+        );
+    }
+    let title = match (owner, t.title.strip_prefix("Values behind the figure")) {
+        (Some(fig), Some(rest)) => {
+            let rest = rest.trim_start_matches([':', ' ']);
+            if rest.is_empty() {
+                format!("Values behind {fig}")
+            } else {
+                format!("Values behind {fig}: {rest}")
+            }
+        }
+        _ => t.title.clone(),
+    };
+    TableView {
+        anchor,
+        label,
+        title,
+        paper: paper_ref("Table", &t.paper_table),
+        columns: t.columns.clone(),
+        rows: if same_as.is_some() {
+            Vec::new()
+        } else {
+            cells(t)
+        },
+        notes: if same_as.is_some() {
+            Vec::new()
+        } else {
+            t.notes.clone()
+        },
+        same_as,
+    }
+}
+
+/// Unit suffixes of the YAML field names and how the page writes them.
+const UNIT_SUFFIXES: [(&str, &str); 12] = [
+    ("_n_s_per_m", "N·s/m"),
+    ("_n_per_m", "N/m"),
+    ("_kg_m2", "kg·m²"),
+    ("_mm", "mm"),
+    ("_deg", "°"),
+    ("_khz", "kHz"),
+    ("_hz", "Hz"),
+    ("_nm", "N·m"),
+    ("_pa", "Pa"),
+    ("_kg", "kg"),
+    ("_db", "dB"),
+    ("_percent", "%"),
+];
+
+/// A field path in words: `gear_pair.pinion.fillet_radius_mm` → "Pinion: fillet radius (mm)".
+fn field_name(path: &str) -> String {
+    let mut parts: Vec<&str> = path.split('.').collect();
+    let leaf = parts.pop().unwrap_or(path);
+    let (leaf, unit) = UNIT_SUFFIXES
+        .iter()
+        .find_map(|(suf, u)| leaf.strip_suffix(suf).map(|l| (l, Some(*u))))
+        .unwrap_or((leaf, None));
+    let words = |s: &str| s.replace('_', " ");
+    let group = match parts.as_slice() {
+        [] => String::new(),
+        [.., last] if *last != "gear_pair" => format!("{}: ", capitalised(&words(last))),
+        _ => String::new(),
+    };
+    let name = if group.is_empty() {
+        capitalised(&words(leaf))
+    } else {
+        words(leaf)
+    };
+    match unit {
+        Some(u) => format!("{group}{name} ({u})"),
+        None => format!("{group}{name}"),
+    }
+}
+
+fn capitalised(s: &str) -> String {
+    let mut c = s.chars();
+    match c.next() {
+        Some(f) => f.to_uppercase().chain(c).collect(),
+        None => String::new(),
+    }
+}
+
+/// A value as written in YAML, for people: numbers without float noise, lists as ranges, words
+/// without underscores.
+fn field_value(v: &str) -> String {
+    // the shortest form that reads back as the value written
+    let short = |x: f64| -> String {
+        (1..=6)
+            .map(|d| format::sig(x, d))
+            .find(|t| {
+                t.parse::<f64>()
+                    .is_ok_and(|y| (y - x).abs() <= 1e-9 * x.abs())
+            })
+            .unwrap_or_else(|| format::sig(x, 6))
+    };
+    if let Ok(x) = v.trim().parse::<f64>() {
+        return short(x);
+    }
+    let items: Vec<&str> = v
+        .split("- ")
+        .map(str::trim)
+        .filter(|p| !p.is_empty())
+        .collect();
+    if v.trim_start().starts_with("- ") && items.iter().all(|p| p.parse::<f64>().is_ok()) {
+        return items
+            .iter()
+            .map(|p| short(p.parse().unwrap_or(f64::NAN)))
+            .collect::<Vec<_>>()
+            .join("–");
+    }
+    v.replace('_', " ")
+}
+
+fn rows_of_parameters(e: &ExperimentResult) -> Vec<RowView> {
+    e.parameters
+        .iter()
+        .map(|p| RowView {
+            field: field_name(&p.field),
+            value: field_value(&p.value),
+            origin: p.origin.clone(),
+            meaning: String::new(),
+        })
+        .collect()
+}
+
+fn rows_of_assumptions(e: &ExperimentResult) -> Vec<RowView> {
+    e.assumptions
+        .iter()
+        .map(|a| RowView {
+            field: field_name(&a.field),
+            value: field_value(&a.value),
+            origin: String::new(),
+            meaning: a.meaning.clone(),
+        })
+        .collect()
+}
+
+/// The rows every list holds (in the first list's order).
+fn common(lists: &[Vec<RowView>]) -> Vec<RowView> {
+    match lists.split_first() {
+        Some((first, rest)) => first
+            .iter()
+            .filter(|r| rest.iter().all(|l| l.contains(r)))
+            .cloned()
+            .collect(),
+        None => Vec::new(),
+    }
+}
+
+fn experiment_view(
+    n: usize,
+    e: &ExperimentResult,
+    svgs: &[String],
+    shared: (&[RowView], &[RowView]),
+    printed: &mut Printed,
+) -> ExperimentView {
+    let grid = super::in_panel_grid(&e.figures);
+    let mut figures: Vec<FigureView> = e
         .figures
         .iter()
         .zip(svgs)
         .enumerate()
         .map(|(k, (f, svg))| FigureView {
-            anchor: format!("{}--{}", e.id, f.id),
+            anchor: figure_anchor(e, &f.id),
             label: format!("Figure {n}.{}", k + 1),
             title: f.title.clone(),
             paper: paper_ref("Fig.", &f.paper_figure),
@@ -131,39 +625,52 @@ fn experiment_view(n: usize, e: &ExperimentResult, svgs: &[String]) -> Experimen
             svg_href: paths::href(&paths::figure_svg(&e.id, &f.id)),
             csv_href: paths::href(&paths::figure_csv(&e.id, &f.id)),
             notes: f.notes.clone(),
+            x_label: f.x_label.clone(),
+            y_label: f.y_label.clone(),
+            tables: Vec::new(),
+            grid_open: grid[k] && (k == 0 || !grid[k - 1]),
+            grid_close: grid[k] && (k + 1 == grid.len() || !grid[k + 1]),
+            in_grid: grid[k],
+            matrix: None,
         })
         .collect();
-    let tables = e
-        .tables
-        .iter()
-        .enumerate()
-        .map(|(k, t)| TableView {
-            anchor: format!("{}--{}", e.id, t.id),
-            label: format!("Table {n}.{}", k + 1),
-            title: t.title.clone(),
-            paper: paper_ref("Table", &t.paper_table),
-            columns: t.columns.clone(),
-            rows: t
-                .rows
+    // the paper's printed numbers under the last panel of their figure
+    let matrices = number_matrices(e, &figures);
+    for (panel, m) in &matrices {
+        if let Some(last) = e
+            .figures
+            .iter()
+            .rposition(|f| super::panel_of(f.paper_figure.as_deref()) == Some(panel.as_str()))
+        {
+            figures[last].matrix = Some(m.clone());
+        }
+    }
+    let in_matrix = |c: &Claim| {
+        c.number.is_some()
+            && matrices
                 .iter()
-                .map(|r| {
-                    r.iter()
-                        .map(|c| match c {
-                            Cell::Number(v) => CellView {
-                                text: format::num(*v),
-                                class: "num",
-                            },
-                            Cell::Text(s) => CellView {
-                                text: s.clone(),
-                                class: "text",
-                            },
-                        })
-                        .collect()
-                })
-                .collect(),
-            notes: t.notes.clone(),
-        })
-        .collect();
+                .any(|(p, _)| super::panel_of(c.paper_figure.as_deref()) == Some(p.as_str()))
+    };
+    let mut tables = Vec::new();
+    for (k, t) in e.tables.iter().enumerate() {
+        let label = format!("Table {n}.{}", k + 1);
+        match owner_figure(e, &t.id) {
+            Some(fi) => {
+                let fig_label = figures[fi].label.clone();
+                let view = table_view(e, t, label, Some(&fig_label), printed);
+                figures[fi].tables.push(view);
+            }
+            None => tables.push(table_view(e, t, label, None, printed)),
+        }
+    }
+    let figure_href = |paper: &Option<String>| -> Option<String> {
+        let p = paper.as_ref()?;
+        e.figures
+            .iter()
+            .find(|f| f.paper_figure.as_ref() == Some(p))
+            .map(|f| format!("#{}", figure_anchor(e, &f.id)))
+    };
+    let (shared_params, shared_assumptions) = shared;
     ExperimentView {
         number: n,
         anchor: e.id.clone(),
@@ -175,12 +682,6 @@ fn experiment_view(n: usize, e: &ExperimentResult, svgs: &[String]) -> Experimen
             .filter(|p| !p.is_empty())
             .collect(),
         source: e.source.clone(),
-        counts: format!(
-            "{} figures, {} tables, {}",
-            e.figures.len(),
-            e.tables.len(),
-            score(&e.claims)
-        ),
         score: score(&e.claims),
         flags: e
             .flags
@@ -195,41 +696,134 @@ fn experiment_view(n: usize, e: &ExperimentResult, svgs: &[String]) -> Experimen
             .collect(),
         figures,
         tables,
+        numbers_score: score_of(
+            e.claims.iter().filter(|c| c.number.is_some()),
+            "within tolerance",
+        ),
+        conclusions_score: score_of(e.claims.iter().filter(|c| c.number.is_none()), "reproduce"),
+        numbers: e
+            .claims
+            .iter()
+            .filter(|c| c.number.is_some() && !in_matrix(c))
+            .map(|c| number_view(c, figure_href(&c.paper_figure)))
+            .collect(),
+        number_matrices: matrices.into_iter().map(|(_, m)| m).collect(),
         claims: e
             .claims
             .iter()
-            .map(|c| ClaimView {
-                statement: c.statement.clone(),
-                paper_figure: c.paper_figure.clone(),
-                paper_value: c.paper_value.clone(),
-                observed: c.observed.clone(),
-                verdict: match c.verdict {
-                    Verdict::Agrees => "agrees",
-                    Verdict::Differs => "differs",
-                },
+            .filter(|c| c.number.is_none())
+            .map(|c| {
+                let tag = c.paper_figure.as_ref().map(|p| format!("(Fig. {p})"));
+                ClaimView {
+                    // the statement names its figure already in most claims
+                    paper_figure: tag
+                        .filter(|t| !c.statement.contains(t.as_str()))
+                        .and(c.paper_figure.clone()),
+                    statement: c.statement.clone(),
+                    figure_href: figure_href(&c.paper_figure),
+                    paper_value: c.paper_value.clone(),
+                    observed: c.observed.clone(),
+                    observed_short: (c.observed.chars().count() > 200).then(|| {
+                        let cut: String = c.observed.chars().take(140).collect();
+                        format!("{}…", &cut[..cut.rfind(' ').unwrap_or(cut.len())])
+                    }),
+                    verdict: verdict_word(c.verdict),
+                }
             })
             .collect(),
-        assumptions: e
-            .assumptions
-            .iter()
-            .map(|a| RowView {
-                field: a.field.clone(),
-                value: a.value.clone(),
-                origin: String::new(),
-                meaning: a.meaning.clone(),
-            })
+        assumptions: rows_of_assumptions(e)
+            .into_iter()
+            .filter(|r| !shared_assumptions.contains(r))
             .collect(),
-        parameters: e
-            .parameters
-            .iter()
-            .map(|p| RowView {
-                field: p.field.clone(),
-                value: p.value.clone(),
-                origin: p.origin.clone(),
-                meaning: String::new(),
-            })
+        parameters: rows_of_parameters(e)
+            .into_iter()
+            .filter(|r| !shared_params.contains(r))
             .collect(),
     }
+}
+
+/// Orders paper references numerically: "3" < "11" < "22a" < "22b".
+fn paper_order(p: &str) -> (u32, String) {
+    let digits: String = p.chars().take_while(|c| c.is_ascii_digit()).collect();
+    (
+        digits.parse().unwrap_or(u32::MAX),
+        p[digits.len()..].to_string(),
+    )
+}
+
+fn nav_and_map(views: &[ExperimentView]) -> (Vec<NavSection>, Vec<MapRow>) {
+    // (figures before tables, paper order) → (paper reference, report figures and tables)
+    type Key = (u8, (u32, String));
+    let mut map: BTreeMap<Key, (String, Vec<NavItem>)> = BTreeMap::new();
+    let mut nav = Vec::new();
+    for e in views {
+        let mut items = Vec::new();
+        for f in &e.figures {
+            let number = f.label.trim_start_matches("Figure ");
+            let paper = f
+                .paper
+                .as_ref()
+                .map(|p| format!(" ({})", p.trim_start_matches("Fig. ")))
+                .unwrap_or_default();
+            items.push(NavItem {
+                anchor: f.anchor.clone(),
+                label: format!("{number} {}{paper}", short(&f.title)),
+            });
+            if let Some(p) = &f.paper {
+                let n = p.trim_start_matches("Fig. ").to_string();
+                map.entry((0, paper_order(&n)))
+                    .or_insert_with(|| (p.clone(), Vec::new()))
+                    .1
+                    .push(NavItem {
+                        anchor: f.anchor.clone(),
+                        label: f.label.clone(),
+                    });
+            }
+        }
+        for t in e
+            .tables
+            .iter()
+            .chain(e.figures.iter().flat_map(|f| f.tables.iter()))
+        {
+            if let Some(p) = &t.paper {
+                let n = p.trim_start_matches("Table ").to_string();
+                let anchor = t
+                    .same_as
+                    .as_ref()
+                    .map_or(t.anchor.clone(), |s| s.anchor.clone());
+                let label = t
+                    .same_as
+                    .as_ref()
+                    .map_or(t.label.clone(), |s| s.label.clone());
+                let links = &mut map
+                    .entry((1, paper_order(&n)))
+                    .or_insert_with(|| (p.clone(), Vec::new()))
+                    .1;
+                if !links.iter().any(|l| l.anchor == anchor) {
+                    links.push(NavItem { anchor, label });
+                }
+            }
+        }
+        for t in &e.tables {
+            if t.same_as.is_none() {
+                let number = t.label.trim_start_matches("Table ");
+                items.push(NavItem {
+                    anchor: t.anchor.clone(),
+                    label: format!("T{number} {}", short(&t.title)),
+                });
+            }
+        }
+        nav.push(NavSection {
+            anchor: e.anchor.clone(),
+            label: format!("{}. {}", e.number, short(&e.title)),
+            items,
+        });
+    }
+    let map = map
+        .into_values()
+        .map(|(paper, links)| MapRow { paper, links })
+        .collect();
+    (nav, map)
 }
 
 /// Renders the page; `svgs[i][k]` is the SVG of figure k of experiment i.
@@ -243,21 +837,55 @@ pub fn render(
         .iter()
         .flat_map(|e| e.claims.iter().cloned())
         .collect();
+    let params: Vec<Vec<RowView>> = results.experiments.iter().map(rows_of_parameters).collect();
+    let assumptions: Vec<Vec<RowView>> = results
+        .experiments
+        .iter()
+        .map(rows_of_assumptions)
+        .collect();
+    // with one experiment there is nothing to share: its section lists everything
+    let (shared_parameters, shared_assumptions) = if results.experiments.len() > 1 {
+        (common(&params), common(&assumptions))
+    } else {
+        (Vec::new(), Vec::new())
+    };
+    let mut printed = Printed::new();
+    let experiments: Vec<ExperimentView> = results
+        .experiments
+        .iter()
+        .zip(svgs)
+        .enumerate()
+        .map(|(i, (e, s))| {
+            experiment_view(
+                i + 1,
+                e,
+                s,
+                (&shared_parameters, &shared_assumptions),
+                &mut printed,
+            )
+        })
+        .collect();
+    let (nav, paper_map) = nav_and_map(&experiments);
     let page = PageView {
         title: "gearcrack: spur gears with multiple tooth cracks, reproduced".into(),
-        subtitle: "A reproduction of A. S. Mohamed, S. Sassi, M. R. Paurobally, “Model-Based Analysis of Spur Gears’ Dynamic Behavior in the Presence of Multiple Cracks”, Shock and Vibration 2018, Article 1913289 (doi:10.1155/2018/1913289, CC BY 4.0).".into(),
+        citation: CITATION.into(),
+        doi: DOI.into(),
+        doi_href: format!("https://doi.org/{DOI}"),
         intro: vec![
             "Every number on this page is computed from the experiment files in experiments/: involute geometry and contact analysis → potential-energy mesh stiffness of cracked teeth (replacing the paper's SolidWorks study) → six-DOF dynamics with tooth friction, RK4 at the sample rate → noise, residual, indicators and spectra.".into(),
-            "Figures state the paper figure they correspond to. The scorecards compare our values with what the paper prints or claims; a claim that does not reproduce is shown as differing, with our numbers. Modelling choices the paper leaves open are listed under each experiment.".into(),
+            "Figures state the paper figure they correspond to. The scorecards compare our values with what the paper prints or claims; a claim that does not reproduce is shown as differing, with our numbers. Modelling choices the paper leaves open are listed in the appendix and, where a section changes them, in that section.".into(),
+            "Time signals and spectra: hover for the values under the pointer, drag across a plot to zoom in, double-click to zoom out.".into(),
         ],
-        score: score(&all_claims),
-        experiments: results
-            .experiments
-            .iter()
-            .zip(svgs)
-            .enumerate()
-            .map(|(i, (e, s))| experiment_view(i + 1, e, s))
-            .collect(),
+        score: format!(
+            "the paper's conclusions (trends, rankings, peak counts): {}; the numbers it prints (Fig. 22, Table 1, the percentages of its text): {}.",
+            score_of(all_claims.iter().filter(|c| c.number.is_none()), "reproduce"),
+            score_of(all_claims.iter().filter(|c| c.number.is_some()), "within their tolerance")
+        ),
+        nav,
+        paper_map,
+        experiments,
+        shared_parameters,
+        shared_assumptions,
         footer: format!(
             "gearcrack {}{} — run time {} s. Noise comes from seeded ChaCha generators; the seeds are in the parameter tables.",
             meta.version,
@@ -274,4 +902,44 @@ pub fn render(
     let tmpl = env.get_template("index.html").map_err(|e| e.to_string())?;
     tmpl.render(minijinja::context! { page => Value::from(minijinja::value::Serde(&page)) })
         .map_err(|e| e.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn yaml_fields_read_as_words_with_units() {
+        assert_eq!(
+            field_name("gear_pair.pinion.fillet_radius_mm"),
+            "Pinion: fillet radius (mm)"
+        );
+        assert_eq!(field_name("gear_pair.module_mm"), "Module (mm)");
+        assert_eq!(
+            field_name("operating.bearing_stiffness_n_per_m"),
+            "Operating: bearing stiffness (N/m)"
+        );
+        assert_eq!(field_value("656000000.0"), "6.56e8");
+        assert_eq!(field_value("- 0.0 - 20.0"), "0–20");
+        assert_eq!(field_value("plane_stress"), "plane stress");
+    }
+
+    #[test]
+    fn paper_references_sort_by_number_then_letter() {
+        let mut v = vec!["22b", "3", "22a", "11", "5"];
+        v.sort_by_key(|p| paper_order(p));
+        assert_eq!(v, ["3", "5", "11", "22a", "22b"]);
+    }
+
+    #[test]
+    fn listings_show_the_short_part_of_a_title() {
+        assert_eq!(
+            short("Residual signal — Single crack on tooth #1, CLP 45 %"),
+            "Residual signal"
+        );
+        assert_eq!(
+            short("Contact analysis: contact points and the tooth profile (paper §2, Figs. 3–7)"),
+            "Contact analysis: contact points and the tooth profile"
+        );
+    }
 }

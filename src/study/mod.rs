@@ -5,16 +5,20 @@
 
 mod claims;
 mod data;
+mod error;
 mod metric;
+mod needs;
 mod outputs;
 mod plan;
 mod preflight;
+
+pub use error::StudyError;
 
 use crate::experiment::{self, Experiment, InputError};
 use crate::format;
 use crate::params::{
     AngleRatio, CrackModel, CrackOrientation, Elasticity, FrictionLoad, InitialConditions,
-    RootAngle, UncutSections,
+    RootAngle, RootFillet, UncutSections,
 };
 use crate::results::{Assumption, ExperimentResult, Flag, FlagLevel, ParameterRow};
 use crate::units;
@@ -22,26 +26,6 @@ use data::StudyData;
 use plan::Plan;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
-
-/// Why an experiment could not be computed.
-#[derive(Debug, thiserror::Error)]
-pub enum StudyError {
-    #[error("{0}")]
-    Input(#[from] InputError),
-    #[error("stiffness: {0}")]
-    Stiffness(#[from] crate::stiffness::StiffnessError),
-    #[error("dynamics of case `{case}`: {source}")]
-    Dynamics {
-        case: String,
-        source: crate::dynamics::DynamicsError,
-    },
-    #[error("contact analysis: {0}")]
-    Contact(String),
-    #[error("signal analysis: {0}")]
-    Signal(String),
-    #[error("internal error: {0}")]
-    Internal(String),
-}
 
 /// Wall time of each stage of a run.
 #[derive(Debug, Clone, Copy, Default)]
@@ -76,7 +60,7 @@ pub fn load_all(paths: &[PathBuf]) -> Result<Vec<Experiment>, InputError> {
 
 /// The JSON Schema of an experiment file (`gearcrack schema`, docs/experiment.schema.json).
 pub fn schema() -> serde_json::Value {
-    experiment::raw::schema(outputs::NAMES, claims::NAMES)
+    experiment::schema(outputs::NAMES, claims::NAMES)
 }
 
 /// What `check` does for one file's bytes, as if read from `path`: load, validate and preflight
@@ -85,6 +69,23 @@ pub fn check_bytes(path: &Path, bytes: &[u8]) -> Result<Experiment, InputError> 
     let exp = experiment::load_bytes(path, bytes)?;
     Plan::new(&exp)?;
     Ok(exp)
+}
+
+/// Number of claims of the experiment's scorecard (a `values` item gives one per value).
+pub fn claim_count(exp: &Experiment) -> usize {
+    claims::parse_all(exp).map(|c| c.len()).unwrap_or(0)
+}
+
+/// As [`load_all`], with the validity warnings of each experiment (`gearcrack check` prints
+/// them; they never refuse).
+pub fn check_all(paths: &[PathBuf]) -> Result<Vec<(Experiment, Vec<String>)>, InputError> {
+    let exps = experiment::load_all(paths)?;
+    exps.into_iter()
+        .map(|e| {
+            let plan = Plan::new(&e)?;
+            Ok((e, plan.warnings))
+        })
+        .collect()
 }
 
 /// Number of simulations an experiment runs (one per distinct crack state), for progress bars.
@@ -156,7 +157,7 @@ pub fn run(
             })
             .collect(),
         assumptions: assumptions(exp),
-        flags: flags(&data),
+        flags: flags(&data, &plan.warnings),
         figures,
         tables,
         claims,
@@ -164,7 +165,8 @@ pub fn run(
     Ok((result, t))
 }
 
-/// The [U] choices of the spec, as stated in every experiment's report section.
+/// The modelling choices the paper leaves open (docs/model.md, marked [U]), as stated in every
+/// experiment's report section.
 fn assumptions(exp: &Experiment) -> Vec<Assumption> {
     let m = &exp.model;
     let a = |field: &str, value: &str, meaning: &str| Assumption {
@@ -181,10 +183,10 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
             },
             match m.crack_model {
                 CrackModel::Parallel => {
-                    "Model A: material beyond the line through the crack tip parallel to the centre line carries no load (Tian, Wu et al., Chen & Shao; spec §3.2)."
+                    "Model A: material beyond the line through the crack tip parallel to the centre line carries no load (Tian, Wu et al., Chen & Shao; docs/model.md §3.2)."
                 }
                 CrackModel::Oblique => {
-                    "Model B: the limiting line runs from the crack tip to the tooth tip (Ma et al. 2014; spec §3.2)."
+                    "Model B: the limiting line runs from the crack tip to the tooth tip (Ma et al. 2014; docs/model.md §3.2)."
                 }
             },
         ),
@@ -194,7 +196,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 CrackOrientation::Downward => "downward",
                 CrackOrientation::Upward => "upward",
             },
-            "Direction of the first crack segment from the top of the root fillet towards the centre line (spec §3.1, N4).",
+            "Direction of the first crack segment from the top of the root fillet towards the centre line (docs/model.md §3.1, N4).",
         ),
         a(
             "model.uncut_sections",
@@ -202,7 +204,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 UncutSections::Reduced => "reduced",
                 UncutSections::Healthy => "healthy",
             },
-            "Model A on sections below the crack's lowest point: reduced as written in spec §3.2, or kept healthy (spec N3).",
+            "Model A on sections below the crack's lowest point: reduced as written in docs/model.md §3.2, or kept healthy (docs/model.md N3).",
         ),
         a(
             "model.elasticity",
@@ -210,7 +212,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 Elasticity::PlaneStress => "plane_stress",
                 Elasticity::PlaneStrain => "plane_strain",
             },
-            "E for bending, axial and fillet-foundation energy; plane strain uses E/(1−ν²) (spec §2.6, P19).",
+            "E for bending, axial and fillet-foundation energy; plane strain uses E/(1−ν²) (docs/model.md §2.6, P19).",
         ),
         a(
             "model.root_angle",
@@ -218,7 +220,31 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 RootAngle::Geometric => "geometric",
                 RootAngle::RackCutter => "rack_cutter",
             },
-            "Root half angle θ_f of the Sainsot fillet-foundation term: from the circular-fillet geometry, or the rack-cutter formula (spec §2.4, N12).",
+            "Root half angle θ_f of the Sainsot fillet-foundation term: from the circular-fillet geometry, or the rack-cutter formula (docs/model.md §2.4, N12).",
+        ),
+        a(
+            "model.root_fillet",
+            match exp.pair.root_fillet {
+                RootFillet::Circular => "circular",
+                RootFillet::RackGenerated => "rack_generated",
+            },
+            &match exp.pair.root_fillet {
+                RootFillet::Circular => format!(
+                    "Circular root fillet of radius ρ_f (the paper's assumption): on a radial flank below the base circle while r_t < r_b (up to Z = {} here), else tangent to the involute itself (docs/model.md §1.2).",
+                    crate::geometry::max_teeth_with_radial_flank(
+                        exp.pair.module,
+                        exp.pair.pressure_angle,
+                        exp.pair.addendum_coefficient + exp.pair.clearance_coefficient,
+                        exp.pair.pinion.profile_shift,
+                        exp.pair.pinion.fillet_radius
+                    )
+                    .map_or("—".to_string(), |z| z.to_string())
+                ),
+                RootFillet::RackGenerated => format!(
+                    "Trochoid fillet cut by a rack of tip radius {} m, with undercut where it occurs (docs/model.md §1.2).",
+                    format::num(exp.pair.rack_tip_radius_coefficient)
+                ),
+            },
         ),
         a(
             "model.friction_load",
@@ -226,7 +252,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 FrictionLoad::Static => "static",
                 FrictionLoad::Dynamic => "dynamic",
             },
-            "Friction force μ·LSR·F_N with the static normal load (paper eq. (8)), or with the dynamic mesh force (spec §4.3, P2).",
+            "Friction force μ·LSR·F_N with the static normal load (paper eq. (8)), or with the dynamic mesh force (docs/model.md §4.3, P2).",
         ),
         a(
             "model.angle_ratio",
@@ -234,7 +260,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 AngleRatio::Roll => "roll",
                 AngleRatio::Polar => "polar",
             },
-            "Angle of the stiffness-ratio curve of Fig. 11: roll angle α1 + α2, or polar angle of the load point (spec §2.8).",
+            "Angle of the stiffness-ratio curve of Fig. 11: roll angle α1 + α2, or polar angle of the load point (docs/model.md §2.8).",
         ),
         a(
             "model.initial_conditions",
@@ -242,43 +268,50 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
                 InitialConditions::Zero => "zero",
                 InitialConditions::Static => "static",
             },
-            "Start of the integration; the first revolution is discarded either way (spec §4.7).",
+            "Start of the integration; the first revolution is discarded either way (docs/model.md §4.7).",
         ),
         a(
             "fixed",
             "—",
-            "Circular root fillet with a radial flank below the base circle (spec §1.2); potential-energy stiffness instead of the paper's SolidWorks FE study; Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (spec §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (spec §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
+            "Potential-energy stiffness instead of the paper's SolidWorks FE study; Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (docs/model.md §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (docs/model.md §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
         ),
         a(
             "simulation.seed",
             &exp.simulation.seed.to_string(),
-            "Noise: ChaCha20 keyed by the seed; stream = key·2³² + realisation with key = sweep·2¹⁶ + case; realisation 0 is added to the case's signal, 1 to the healthy signal its residual subtracts (spec §4.8).",
+            "Noise: ChaCha20 keyed by the seed; stream = key·2³² + realisation with key = sweep·2¹⁶ + case; realisation 0 is added to the case's signal, 1 to the healthy signal its residual subtracts (docs/model.md §4.8).",
         ),
         a(
             "simulation.snr_db",
             &format::num(exp.simulation.snr_db),
-            "White Gaussian noise at this SNR relative to the AC power of each clean signal (spec §4.8).",
+            "White Gaussian noise at this SNR relative to the AC power of each clean signal (docs/model.md §4.8).",
         ),
         a(
             "simulation.sample_rate_hz",
             &format::num(exp.simulation.sample_rate),
             &format!(
-                "Fixed-step RK4 at the sample rate over {} revolutions, keeping the last {} (spec §4.7).",
+                "Fixed-step RK4 at the sample rate over {} revolutions, keeping the last {} (docs/model.md §4.7).",
                 exp.simulation.revolutions, exp.simulation.kept_revolutions
             ),
         ),
         a(
             "crack_path.path_length_mm",
             &format::num(units::to_mm(exp.crack_path.path_length)),
-            "CL = CLP × PL, the Table 2 convention (spec P21).",
+            "CL = CLP × PL, the Table 2 convention (docs/model.md P21).",
         ),
     ]
 }
 
-/// Validity remarks: beam-model limits of crack states (spec P12), contact loss (P13), noise.
-fn flags(d: &StudyData) -> Vec<Flag> {
+/// Validity remarks: the pair's model ranges (docs/model.md §8), beam-model limits of crack
+/// states (docs/model.md P12), contact loss (P13), noise.
+fn flags(d: &StudyData, pair_warnings: &[String]) -> Vec<Flag> {
     let exp = d.exp;
-    let mut out = Vec::new();
+    let mut out: Vec<Flag> = pair_warnings
+        .iter()
+        .map(|w| Flag {
+            level: FlagLevel::Warning,
+            message: format!("Model range (docs/model.md §8): {w}."),
+        })
+        .collect();
     if let Some(m) = &d.model {
         let mut lengths: Vec<f64> = exp
             .sweeps
@@ -309,7 +342,7 @@ fn flags(d: &StudyData) -> Vec<Flag> {
             out.push(Flag {
                 level: FlagLevel::Warning,
                 message: format!(
-                    "Beam-model limit (spec P12): for CLP {} % the crack tip lies below the root circle, inside the rim, where the cantilever is clamped; the fillet-foundation term ignores the crack. Treat these stiffnesses as approximate.",
+                    "Beam-model limit (docs/model.md P12): for CLP {} % the crack tip lies below the root circle, inside the rim, where the cantilever is clamped; the fillet-foundation term ignores the crack. Treat these stiffnesses as approximate.",
                     below.join(", ")
                 ),
             });
@@ -318,7 +351,7 @@ fn flags(d: &StudyData) -> Vec<Flag> {
             out.push(Flag {
                 level: FlagLevel::Warning,
                 message: format!(
-                    "Crack on its second segment (CLP {} %): the beam model leaves its validity (spec P12).",
+                    "Crack on its second segment (CLP {} %): the beam model leaves its validity (docs/model.md P12).",
                     second.join(", ")
                 ),
             });
@@ -341,7 +374,7 @@ fn flags(d: &StudyData) -> Vec<Flag> {
             out.push(Flag {
                 level: FlagLevel::Warning,
                 message: format!(
-                    "Contact loss in sweep `{}`: the linear mesh force turns negative for {}; the paper's model has no separation law, so it is kept linear (spec P13).",
+                    "Contact loss in sweep `{}`: the linear mesh force turns negative for {}; the paper's model has no separation law, so it is kept linear (docs/model.md P13).",
                     exp.sweeps[s].id,
                     lost.join(", ")
                 ),

@@ -2,7 +2,7 @@
 //! step count, crack model, sampling), run after loading and before any computation, so that
 //! `check` catches them. Every error is located at the field that asks for the invalid case.
 
-use super::plan::Needs;
+use super::needs::Needs;
 use crate::experiment::{Experiment, InputError};
 use crate::format;
 use crate::geometry::MeshGeometry;
@@ -10,23 +10,60 @@ use crate::params::CrackState;
 use crate::stiffness::{PairTableCache, StiffnessModel};
 use crate::units;
 
-/// The pair must be a valid standard pair (docs/model.md §1.3): one message naming the violated
-/// condition.
+/// The pair must be a valid pair (docs/model.md §0.2, §1.3): one message naming the violated
+/// condition, located at the field that sets it.
 pub fn pair(exp: &Experiment) -> Result<MeshGeometry, InputError> {
     MeshGeometry::new(&exp.pair, exp.model.root_angle).map_err(|e| {
-        let field = if e.to_string().starts_with("pinion") {
-            "gear_pair.pinion"
-        } else if e.to_string().starts_with("gear:") {
-            "gear_pair.gear"
+        let msg = e.to_string();
+        let gear = if msg.starts_with("pinion") {
+            Some("gear_pair.pinion")
+        } else if msg.starts_with("gear:") {
+            Some("gear_pair.gear")
         } else {
-            "gear_pair"
+            None
         };
-        exp.error(
-            field,
-            format!("experiment `{}`: {e}", exp.id),
-            Some("the paper's pair is 25/30 teeth, module 2 mm, 20°".into()),
-        )
+        let (field, hint) = match gear {
+            Some(g) if msg.contains("too few") => (
+                format!("{g}.teeth"),
+                "more teeth, a positive profile_shift_coefficient, or model.root_fillet: rack_generated (which models the undercut)".to_string(),
+            ),
+            Some(g) if msg.contains("pointed") || msg.contains("profile shift") => (
+                format!("{g}.profile_shift_coefficient"),
+                "a smaller profile shift keeps the tip thicker than 0.2 m".to_string(),
+            ),
+            Some(g) if msg.contains("fillet") && exp.pair.root_fillet == crate::params::RootFillet::Circular => (
+                format!("{g}.fillet_radius_mm"),
+                "the fillet must fit between neighbouring teeth (its foot within 180°/Z of the centre line)".to_string(),
+            ),
+            Some(g) if msg.contains("rack tip") => (
+                "gear_pair.rack_tip_radius_coefficient".to_string(),
+                format!("the ISO 53 rack has 0.38; {g} is the gear concerned"),
+            ),
+            Some(g) if msg.contains("bore") => (
+                format!("{g}.backup_ratio"),
+                "r_int = r_f − m_B h_t must lie between 0 and r_f".to_string(),
+            ),
+            Some(g) => (g.to_string(), "docs/model.md §8 lists the limits".to_string()),
+            None => (
+                "gear_pair".to_string(),
+                "interference and a contact ratio outside [1, 2) are refused; docs/model.md §1.3, §8".to_string(),
+            ),
+        };
+        exp.error(&field, format!("experiment `{}`: {e}", exp.id), Some(hint))
     })
+}
+
+/// Validity flags of what the experiment computes, as warning sentences (docs/model.md §8): the
+/// Sainsot fit range where stiffness is computed, the contact ratio always.
+pub fn warnings(mesh: &MeshGeometry, needs: &Needs) -> Vec<String> {
+    let v = crate::stiffness::PairValidity::of(mesh);
+    let mut out = if needs.stiffness {
+        v.foundation_warnings()
+    } else {
+        Vec::new()
+    };
+    out.extend(v.contact_warnings());
+    out
 }
 
 /// Every model-validity condition of what the experiment asks for.
@@ -38,8 +75,11 @@ pub fn models(exp: &Experiment, mesh: &MeshGeometry, needs: &Needs) -> Result<()
     let model = StiffnessModel::new(&exp.pair, &exp.crack_path, &exp.model).map_err(|e| {
         exp.error(
             "gear_pair",
-            format!("experiment `{}`, pair {}/{}: {e}", exp.id, exp.pair.pinion.teeth, exp.pair.gear.teeth),
-            Some("the stiffness model needs the paper's kind of tooth: fillet top below the base circle (about Z ≤ 41 for 20° full depth)".into()),
+            format!(
+                "experiment `{}`, pair {}/{}: {e}",
+                exp.id, exp.pair.pinion.teeth, exp.pair.gear.teeth
+            ),
+            Some("docs/model.md §8 lists the validity limits of the stiffness model".into()),
         )
     })?;
     cracks(exp, &model, needs)?;

@@ -1,14 +1,14 @@
 //! `contact_ratio_study`: contact ratio from the contact analysis and from the formula for
 //! every pair of the study (paper Fig. 5).
 
-use super::{Built, Kind, Labels, Meta, figure, series, table};
+use super::kind::{Built, Kind, Labels, Meta, figure, series, table};
 use crate::contact::Fig5Cases;
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::results::{Cell, FigureKind, SeriesStyle};
-use crate::study::StudyError;
+use crate::study::error::StudyError;
 use crate::study::data::StudyData;
-use crate::study::plan::Needs;
+use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 
@@ -122,7 +122,7 @@ impl Kind for ContactRatioStudy {
         }
         let max = units::to_percent(study.max_relative_error());
         t.notes.push(format!(
-            "Largest relative error {} % (paper: below 0.2 %). Steps per revolution: the minimum that keeps the counting error Z_p/N below the bound (spec N10), times {}.",
+            "Largest relative error {} % (paper: below 0.2 %). Steps per revolution: the minimum that keeps the counting error Z_p/N below the bound (docs/model.md N10), times {}.",
             format::sig(max, 3),
             format::num(cases.step_margin)
         ));
