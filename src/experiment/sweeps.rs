@@ -123,6 +123,7 @@ pub(super) fn convert_sweeps(
 /// One tooth with a growing crack (paper Table 2).
 fn single_crack(cx: &SweepCx, sc: &RawSingleCrack, f: &str) -> Result<Generated, InputError> {
     let tooth = cx.tooth(sc.tooth, &format!("{f}.tooth"))?;
+    check_cases(cx.ctx, sc.clp_percent.len(), &format!("{f}.clp_percent"))?;
     if sc.clp_percent.first() != Some(&0.0) {
         return Err(cx.ctx.err(
             &format!("{f}.clp_percent"),
@@ -248,6 +249,7 @@ fn explicit_cases(cx: &SweepCx, list: &[RawCase], f: &str) -> Result<Vec<Case>, 
             Some("case 0 must be the healthy reference: `- {label: healthy}`".into()),
         ));
     }
+    check_cases(cx.ctx, list.len(), f)?;
     let mut cases = Vec::new();
     for (k, c) in list.iter().enumerate() {
         let cf = format!("{f}[{k}]");
@@ -260,11 +262,13 @@ fn explicit_cases(cx: &SweepCx, list: &[RawCase], f: &str) -> Result<Vec<Case>, 
             ));
         }
         if let Some(x) = c.x
-            && !x.is_finite()
+            && (x.is_nan() || x.abs() > MAX_ABS_X)
         {
-            return Err(cx
-                .ctx
-                .err(&format!("{cf}.x"), "x must be a finite number", None));
+            return Err(cx.ctx.err(
+                &format!("{cf}.x"),
+                format!("x = {x} is not a number within ±{MAX_ABS_X:e}"),
+                Some("x is the case's position on trend axes and fits, e.g. a CLP in % or a case number".into()),
+            ));
         }
         cases.push(Case {
             label: c.label.clone().unwrap_or_else(|| {
@@ -319,4 +323,20 @@ fn crack_state(cx: &SweepCx, cracks: &[RawCrack], cf: &str) -> Result<CrackState
         state.lengths[(tooth - 1) as usize] = q;
     }
     Ok(state)
+}
+
+/// The most cases of one sweep (see docs/experiments.md, "Limits").
+pub const MAX_CASES_PER_SWEEP: usize = 10_000;
+/// The largest |x| of an explicit case: trend axes and polynomial fits stay finite.
+pub const MAX_ABS_X: f64 = 1e6;
+
+fn check_cases(ctx: &Locator, n: usize, field: &str) -> Result<(), InputError> {
+    if n > MAX_CASES_PER_SWEEP {
+        return Err(ctx.err(
+            field,
+            format!("{n} cases are more than the {MAX_CASES_PER_SWEEP} a sweep may have"),
+            Some("split the sweep, or use fewer, coarser steps".into()),
+        ));
+    }
+    Ok(())
 }
