@@ -213,11 +213,14 @@ fn stale_temporary_directories_of_dead_runs_are_cleaned() {
     assert_whole_report(&out);
 }
 
-/// An experiment that takes a few seconds (100 revolutions of 23 cases on one thread).
-fn slow_experiment(dir: &Path) -> PathBuf {
+/// An experiment of `cases` single-crack cases at 100 revolutions, one thread: seconds of work
+/// (400 cases stay within the per-experiment sample budget).
+fn slow_experiment(dir: &Path, cases: usize) -> PathBuf {
     let p = dir.join("slow.yaml");
     with_base(dir);
-    let clp: Vec<String> = (0..23).map(|i| (2 * i).to_string()).collect();
+    let clp: Vec<String> = (0..cases)
+        .map(|i| format!("{:.3}", 45.0 * i as f64 / cases as f64))
+        .collect();
     std::fs::write(
         &p,
         format!(
@@ -273,7 +276,7 @@ fn sigint_and_sigterm_mid_run_keep_the_previous_report_and_leave_nothing() {
     let o = run_to(&[&small()], &out, None);
     assert!(o.status.success(), "{}", stderr(&o));
     let before = snapshot(&out);
-    let slow = slow_experiment(dir.path());
+    let slow = slow_experiment(dir.path(), 400);
     for (signal, code) in [(Signal::INT, 130), (Signal::TERM, 143)] {
         let mut child = spawn_slow(&slow, &out);
         wait_for_lock(&mut child, &out);
@@ -292,7 +295,7 @@ fn sigint_and_sigterm_mid_run_keep_the_previous_report_and_leave_nothing() {
 fn a_second_run_on_the_same_output_fails_at_once_and_the_first_completes() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("report");
-    let slow = slow_experiment(dir.path());
+    let slow = slow_experiment(dir.path(), 100);
     let mut first = spawn_slow(&slow, &out);
     wait_for_lock(&mut first, &out);
     let o = run_to(&[&small()], &out, None);
