@@ -266,7 +266,7 @@ fn explicit_cases(cx: &SweepCx, list: &[RawCase], f: &str) -> Result<Vec<Case>, 
         {
             return Err(cx.ctx.err(
                 &format!("{cf}.x"),
-                format!("x = {x} is not a number within ±{MAX_ABS_X:e}"),
+                format!("x = {x} must be a finite number within ±{MAX_ABS_X:e}"),
                 Some("x is the case's position on trend axes and fits, e.g. a CLP in % or a case number".into()),
             ));
         }

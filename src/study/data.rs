@@ -211,6 +211,7 @@ impl<'a> StudyData<'a> {
             first: order,
             index: case_response,
         } = DistinctStates::of(exp);
+        #[allow(clippy::type_complexity)]
         let batches: Vec<Vec<Result<(Response, Arc<Vec<f64>>), StudyError>>> = order
             .par_chunks(dynamics::LANES)
             .map(|chunk| {
