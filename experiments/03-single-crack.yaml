@@ -39,7 +39,7 @@ outputs:
 
 claims:
   # The numbers printed under the panels of Fig. 22 (tolerance 25 %: the paper's FE stiffness and
-  # unknown details differ from our potential-energy model; see the spec §4.9).
+  # unknown details differ from our potential-energy model; see the docs/model.md §4.9).
   - kind: values
     id: fig22a
     statement: "Original signal, healthy (Fig. 22a)"

@@ -1,16 +1,16 @@
 //! Contact analysis of the gear pair: the paper's flowchart (paper §2, Fig. 3) as code, the number
 //! of contact points against the pinion angle (Fig. 4), the contact ratio "from the code" and from
-//! the textbook formula, and the 27-case study of Fig. 5 (spec §1.3–1.6, N10).
+//! the textbook formula, and the 27-case study of Fig. 5 (docs/model.md §1.3–1.6, N10).
 //!
 //! Global frame (paper Fig. 3): pinion centre O1 at the origin, gear centre O2 = (a, 0) at the
 //! standard centre distance a = r_p1 + r_p2, the pinion driving counter-clockwise. The line of action
 //! (LOA) is tangent to the pinion base circle at F = r_b1 n̂ and to the gear base circle at
 //! I = F + L_FI t̂, with the unit normal n̂ = (cos α0, −sin α0) and the direction of travel
-//! t̂ = (sin α0, cos α0); positions on it are s = (X − F)·t̂, the distance from F (spec §1.3).
+//! t̂ = (sin α0, cos α0); positions on it are s = (X − F)·t̂, the distance from F (docs/model.md §1.3).
 //!
 //! Pinion tooth n (n = 0…Z1−1, in order of engagement) has its centre line at the polar angle
-//! θ_n(φ) = θ_0 + φ − n·2π/Z1, its loaded flank (the tooth frame's +h side, spec §1.1) facing the
-//! direction of rotation; θ_0 is chosen so that tooth n engages at φ_n = n·2π/Z1 (spec §1.4).
+//! θ_n(φ) = θ_0 + φ − n·2π/Z1, its loaded flank (the tooth frame's +h side, docs/model.md §1.1) facing the
+//! direction of rotation; θ_0 is chosen so that tooth n engages at φ_n = n·2π/Z1 (docs/model.md §1.4).
 //! The contact search never uses the closed form s = s_A + R_b1 (φ − φ_n): it rotates the involute
 //! into the global frame and solves "signed distance to the LOA = 0" on the involute parameter with
 //! Brent's method. The closed form ([`MeshGeometry::contacts`]) is the test oracle.
@@ -26,7 +26,7 @@ use std::f64::consts::PI;
 /// percentage error less than 0.2 %").
 pub const PAPER_RELATIVE_ERROR_BOUND: f64 = 0.002;
 
-/// Safety factor on the minimum step count used by the Fig. 5 study (spec N10).
+/// Safety factor on the minimum step count used by the Fig. 5 study (docs/model.md N10).
 pub const STUDY_STEP_MARGIN: f64 = 1.25;
 
 /// Absolute tolerance of the root search on the involute parameter (rad).
@@ -50,7 +50,7 @@ pub enum ContactError {
     /// A requested angular step that is not a positive angle of at most one revolution.
     #[error("the angular step must be a positive angle of at most 360° (got {step_deg}°)")]
     NonPositiveStep { step_deg: f64 },
-    /// The step is too coarse for the paper's 0.2 % bound on the counting error (spec N10).
+    /// The step is too coarse for the paper's 0.2 % bound on the counting error (docs/model.md N10).
     #[error(
         "gear pair {pinion_teeth}/{gear_teeth}: {steps} steps per revolution (step {step_deg:.5}°) allow a counting error of the \
          mean number of contact points of up to Z_p/N = {absolute_bound:.3e}, i.e. {relative_bound_percent:.4} % of the contact \
@@ -83,7 +83,7 @@ fn pair_reason(pinion_teeth: u32, gear_teeth: u32, reason: &GeometryError) -> St
     }
 }
 
-/// The validated mesh of `pair`; errors name the pair "Zp/Zg" (spec §1.3 validity conditions).
+/// The validated mesh of `pair`; errors name the pair "Zp/Zg" (docs/model.md §1.3 validity conditions).
 pub fn mesh_for(pair: &PairParams) -> Result<MeshGeometry, ContactError> {
     // The contact analysis does not use the root angle; any choice gives the same line of action.
     MeshGeometry::new(pair, RootAngle::Geometric).map_err(|reason| ContactError::Pair {
@@ -117,19 +117,19 @@ pub fn contact_ratio_formula(mesh: &MeshGeometry) -> f64 {
 }
 
 /// Worst-case relative counting error of the mean number of contact points with `steps` steps per
-/// revolution: (Z_p / N) / ε (spec N10).
+/// revolution: (Z_p / N) / ε (docs/model.md N10).
 pub fn relative_error_bound(pinion_teeth: u32, contact_ratio: f64, steps: usize) -> f64 {
     pinion_teeth as f64 / steps as f64 / contact_ratio
 }
 
 /// Smallest step count per revolution whose worst-case counting error (Z_p / N) / ε stays within
-/// the paper's 0.2 % bound (spec N10).
+/// the paper's 0.2 % bound (docs/model.md N10).
 pub fn minimum_steps(pinion_teeth: u32, contact_ratio: f64) -> usize {
     (pinion_teeth as f64 / (PAPER_RELATIVE_ERROR_BOUND * contact_ratio)).ceil() as usize
 }
 
 /// Step count of the Fig. 5 study: [`minimum_steps`] times [`STUDY_STEP_MARGIN`], rounded up to a
-/// multiple of Z_p so that every tooth sees the same grid (spec N10).
+/// multiple of Z_p so that every tooth sees the same grid (docs/model.md N10).
 pub fn study_steps(pinion_teeth: u32, contact_ratio: f64) -> usize {
     steps_with_margin(pinion_teeth, contact_ratio, STUDY_STEP_MARGIN)
 }
@@ -153,7 +153,7 @@ pub fn steps_for_angle(step: f64) -> Result<usize, ContactError> {
     Ok((2.0 * PI / step - 1e-9).ceil().max(1.0) as usize)
 }
 
-/// Checks `steps` against the positivity and the 0.2 % bound (spec N10).
+/// Checks `steps` against the positivity and the 0.2 % bound (docs/model.md N10).
 fn check_steps(mesh: &MeshGeometry, steps: usize) -> Result<(), ContactError> {
     if steps == 0 {
         return Err(ContactError::ZeroSteps);
@@ -188,7 +188,7 @@ pub fn step_angle(i: usize, steps: usize) -> f64 {
 pub struct Intersection {
     /// Pinion tooth index n (engages at φ_n = n·2π/Z_p).
     pub tooth: usize,
-    /// Involute parameter a of the crossing (spec §1.1); for a contact it is the pinion's α1.
+    /// Involute parameter a of the crossing (docs/model.md §1.1); for a contact it is the pinion's α1.
     pub param: f64,
     /// Position on the LOA, distance from F (m); negative behind F.
     pub s: f64,
@@ -214,7 +214,7 @@ pub struct MeshLayout {
     /// The whole involute flank, from its start (base circle or fillet joint) to the tip: parameters
     /// [a_start, a_tip] and end points.
     flank: FlankPart,
-    /// The active profile, from the radius of the start of contact A to the tip (spec §1.3).
+    /// The active profile, from the radius of the start of contact A to the tip (docs/model.md §1.3).
     active: FlankPart,
 }
 
@@ -248,7 +248,7 @@ impl FlankPart {
 }
 
 impl MeshLayout {
-    /// Places a validated mesh in the global frame (paper Fig. 3, spec §1.3–1.4). The mesh is
+    /// Places a validated mesh in the global frame (paper Fig. 3, docs/model.md §1.3–1.4). The mesh is
     /// re-validated, since its fields are public.
     pub fn new(mesh: &MeshGeometry) -> Result<Self, ContactError> {
         let mesh =
@@ -263,7 +263,7 @@ impl MeshLayout {
         let alpha_w = mesh.working_pressure_angle;
         let normal = [alpha_w.cos(), -alpha_w.sin()];
         let direction = [alpha_w.sin(), alpha_w.cos()];
-        // The origin of φ (spec §1.4): tooth 0 engages, its involute touching the LOA at A, at
+        // The origin of φ (docs/model.md §1.4): tooth 0 engages, its involute touching the LOA at A, at
         // φ = 0. The involute point of parameter a lies on the LOA, with its normal along t̂, when
         // the centre line is at θ = a − α_w, and it is then at s = R_b1 (a + α2) (docs/model.md
         // §1.1); at A, a = s_A/R_b1 − α2. This fixes the numbering only; the search below does
@@ -281,7 +281,7 @@ impl MeshLayout {
         let flank = FlankPart::new(p, &tooth_rotation, p.involute_start_param, p.tip_param);
         // Every point of the LOA line at distance s from F has radius sqrt(r_b1² + s²) from O1, so
         // a crossing with s ≥ s_A lies on the flank at r ≥ r_A = sqrt(r_b1² + s_A²): the active
-        // profile, involute parameter a_A = sqrt(r_A²/r_b1² − 1) − α2 (spec §1.1, §1.3).
+        // profile, involute parameter a_A = sqrt(r_A²/r_b1² − 1) − α2 (docs/model.md §1.1, §1.3).
         let r_a_start = p.base_radius.hypot(mesh.s_a);
         let a_active = (((r_a_start / p.base_radius).powi(2) - 1.0).max(0.0).sqrt() - p.alpha2)
             .max(p.involute_start_param);
@@ -318,7 +318,7 @@ impl MeshLayout {
         self.direction
     }
 
-    /// The point of the LOA at distance s from F: F + s t̂ (spec §1.3). F is s = 0, I is s = L_FI.
+    /// The point of the LOA at distance s from F: F + s t̂ (docs/model.md §1.3). F is s = 0, I is s = L_FI.
     pub fn loa_point(&self, s: f64) -> [f64; 2] {
         let rb = self.mesh.pinion.base_radius;
         [
@@ -366,7 +366,7 @@ impl MeshLayout {
     }
 
     /// Point of tooth n's loaded involute flank at parameter a, in the global frame, at pinion
-    /// angle φ (spec §1.1 rotated to the frame of paper Fig. 3).
+    /// angle φ (docs/model.md §1.1 rotated to the frame of paper Fig. 3).
     pub fn flank_point(&self, tooth: usize, phi: f64, a: f64) -> [f64; 2] {
         let (s, c) = phi.sin_cos();
         let rot = self.rotation(tooth, (c, s));
@@ -437,7 +437,7 @@ impl MeshLayout {
             (a1, d1, pos(part.ends[1])),
             PARAM_TOLERANCE,
             |b, c, s_b| {
-                // |dX/da| = R_b (a + α2) on the involute (spec §1.1), so s moves by at most
+                // |dX/da| = R_b (a + α2) on the involute (docs/model.md §1.1), so s moves by at most
                 // R_b max(a + α2) |c − b| over the bracket [b, c] that holds the crossing.
                 let radius = rb * (b.max(c) + alpha2) * (c - b).abs() + 1e-12;
                 verdict = stop(s_b, radius);
@@ -478,13 +478,13 @@ impl MeshLayout {
         self.crossings(&self.flank, phi)
     }
 
-    /// s_A ≤ s < s_B, the half-open convention of [`MeshGeometry::contacts`] (spec §1.5, P9).
+    /// s_A ≤ s < s_B, the half-open convention of [`MeshGeometry::contacts`] (docs/model.md §1.5, P9).
     fn in_segment(&self, s: f64) -> bool {
         (self.mesh.s_a..self.mesh.s_b).contains(&s)
     }
 
     /// True when an intersection is a contact point: s_A ≤ s < s_B, the half-open convention of
-    /// [`MeshGeometry::contacts`] (paper Fig. 3, second test; spec §1.5, P9).
+    /// [`MeshGeometry::contacts`] (paper Fig. 3, second test; docs/model.md §1.5, P9).
     pub fn is_contact(&self, x: &Intersection) -> bool {
         self.in_segment(x.s)
     }
@@ -628,7 +628,7 @@ fn brent(
 }
 
 /// Contact ratio of one pair: "from the code" (mean number of contact points over one revolution)
-/// and from the formula (paper Fig. 5, spec §1.5–1.6).
+/// and from the formula (paper Fig. 5, docs/model.md §1.5–1.6).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactRatioCase {
     pub pinion_teeth: u32,
@@ -639,11 +639,11 @@ pub struct ContactRatioCase {
     pub steps: usize,
     /// Mean number of contact points over the N steps ("Code").
     pub code: f64,
-    /// Contact-ratio formula ("Eq.", spec §1.3).
+    /// Contact-ratio formula ("Eq.", docs/model.md §1.3).
     pub formula: f64,
     /// |code − formula| / formula.
     pub relative_error: f64,
-    /// Worst-case relative counting error (Z_p / N) / ε of this step count (spec N10).
+    /// Worst-case relative counting error (Z_p / N) / ε of this step count (docs/model.md N10).
     pub error_bound: f64,
 }
 
@@ -692,13 +692,13 @@ impl ContactAnalysis {
     }
 }
 
-/// The contact counts of a validated mesh at `steps` steps, after the step check (spec N10).
+/// The contact counts of a validated mesh at `steps` steps, after the step check (docs/model.md N10).
 fn counts_for(mesh: &MeshGeometry, steps: usize) -> Result<Vec<u8>, ContactError> {
     check_steps(mesh, steps)?;
     Ok(MeshLayout::new(mesh)?.counts(steps))
 }
 
-/// Contact ratio from the code (mean of the counts) beside the formula (paper Fig. 5, spec §1.5).
+/// Contact ratio from the code (mean of the counts) beside the formula (paper Fig. 5, docs/model.md §1.5).
 fn ratio_case(mesh: &MeshGeometry, steps: usize, counts: &[u8]) -> ContactRatioCase {
     let zp = mesh.pinion.teeth;
     let zg = mesh.gear.teeth;
@@ -718,7 +718,7 @@ fn ratio_case(mesh: &MeshGeometry, steps: usize, counts: &[u8]) -> ContactRatioC
 }
 
 /// Contact points against the pinion angle over one revolution and the contact ratios (paper
-/// Fig. 3, Fig. 4). `steps` per revolution must honour the 0.2 % bound (spec N10).
+/// Fig. 3, Fig. 4). `steps` per revolution must honour the 0.2 % bound (docs/model.md N10).
 pub fn analyse_contacts(pair: &PairParams, steps: usize) -> Result<ContactAnalysis, ContactError> {
     let mesh = mesh_for(pair)?;
     let counts = counts_for(&mesh, steps)?;
@@ -730,7 +730,7 @@ pub fn analyse_contacts(pair: &PairParams, steps: usize) -> Result<ContactAnalys
 }
 
 /// The contact ratio of one pair from the code and from the formula, without keeping the curve
-/// (paper Fig. 5, one case). `steps` must honour the 0.2 % bound (spec N10).
+/// (paper Fig. 5, one case). `steps` must honour the 0.2 % bound (docs/model.md N10).
 pub fn contact_ratio_case(
     pair: &PairParams,
     steps: usize,
@@ -739,18 +739,18 @@ pub fn contact_ratio_case(
     Ok(ratio_case(&mesh, steps, &counts_for(&mesh, steps)?))
 }
 
-/// The case list of the Fig. 5 study (spec §1.6): every pinion tooth number with every integer
+/// The case list of the Fig. 5 study (docs/model.md §1.6): every pinion tooth number with every integer
 /// gear ratio u (Z_g = u Z_p), same module, pressure angle and tooth proportions.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Fig5Cases {
     pub pinion_teeth: Vec<u32>,
     pub gear_ratios: Vec<u32>,
-    /// Factor ≥ 1 on the minimum step count of each case (spec N10).
+    /// Factor ≥ 1 on the minimum step count of each case (docs/model.md N10).
     pub step_margin: f64,
 }
 
 impl Fig5Cases {
-    /// The paper's 27 cases \[U\]: Z_p ∈ {20, 40, 60}, u = 1…9 (spec §1.6).
+    /// The paper's 27 cases \[U\]: Z_p ∈ {20, 40, 60}, u = 1…9 (docs/model.md §1.6).
     pub fn paper() -> Self {
         Self {
             pinion_teeth: vec![20, 40, 60],
@@ -776,7 +776,7 @@ impl Fig5Study {
     }
 }
 
-/// The Fig. 5 study (paper Fig. 5, spec §1.6): the cases of `cases` built from `base` (its module,
+/// The Fig. 5 study (paper Fig. 5, docs/model.md §1.6): the cases of `cases` built from `base` (its module,
 /// pressure angle, tooth proportions; only the tooth numbers change), run in parallel, each with
 /// the minimum step count times the margin, rounded up to a multiple of Z_p.
 pub fn fig5_study(base: &PairParams, cases: &Fig5Cases) -> Result<Fig5Study, ContactError> {
@@ -1029,7 +1029,7 @@ mod tests {
         }
         assert!(((eps - 1.0) * 14.4 - 9.109).abs() < 5e-4);
         assert!(((2.0 - eps) * 14.4 - 5.291).abs() < 5e-4);
-        // Mean = ε within the discretisation bound Z_p/N (spec N10); paper Table 1: 1.63.
+        // Mean = ε within the discretisation bound Z_p/N (docs/model.md N10); paper Table 1: 1.63.
         let c = &fig4.ratio;
         assert!(
             (c.code - 1.6326).abs() < 25.0 / steps as f64 + 1e-4,

@@ -1,12 +1,12 @@
-//! Crack path geometry and the effective section of a cracked tooth (paper §3, spec §3.1–3.2).
+//! Crack path geometry and the effective section of a cracked tooth (paper §3, docs/model.md §3.1–3.2).
 //!
 //! Tooth frame of `geometry`: `y` along the centre line towards the tip, `h` the distance from the
 //! centre line, the loaded flank (where the crack starts) on the `+h` side. Lengths in m.
 //!
-//! The crack path (spec §3.1): from the top of the root fillet S = (h_t0, y_0) on the loaded flank,
+//! The crack path (docs/model.md §3.1): from the top of the root fillet S = (h_t0, y_0) on the loaded flank,
 //! straight at the crack angle θ to the normal of the centre line (segment 1), towards the centre
 //! line; at the centre line it turns and runs, mirrored, towards the top of the fillet on the other
-//! flank (segment 2). The crack length CL = CLP · PL (paper eq. (1), spec P21) is clipped to the
+//! flank (segment 2). The crack length CL = CLP · PL (paper eq. (1), docs/model.md P21) is clipped to the
 //! geometric path 2 q_v, q_v = h_t0 / cos θ.
 
 use crate::geometry::{ProfileSegment, ToothGeometry};
@@ -87,7 +87,7 @@ pub fn check_path_params(params: &CrackPathParams) -> Result<(), CrackError> {
 }
 
 /// The crack of one tooth as drawn (paper Fig. 6–7): start at the top of the fillet, the vertex on
-/// the centre line when the crack has reached segment 2, and the tip (spec §3.1).
+/// the centre line when the crack has reached segment 2, and the tip (docs/model.md §3.1).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CrackPath {
     /// Requested crack length CL (m).
@@ -113,7 +113,7 @@ pub struct CrackPath {
 }
 
 impl CrackPath {
-    /// The crack of length `length` (m) on `tooth` (spec §3.1): tip on segment 1
+    /// The crack of length `length` (m) on `tooth` (docs/model.md §3.1): tip on segment 1
     /// (h_q = h_t0 − q cos θ, y_q = y_0 ∓ q sin θ) or on segment 2 (mirrored), q clipped to 2 q_v.
     pub fn new(
         tooth: &ToothGeometry,
@@ -207,7 +207,7 @@ impl CrackPath {
     }
 }
 
-/// The effective crack-side half-thickness e(y) of a tooth section (spec §3.2); the section
+/// The effective crack-side half-thickness e(y) of a tooth section (docs/model.md §3.2); the section
 /// thickness is t(y) = h(y) + e(y), h(y) the half-thickness of the (intact) compression side.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum EffectiveSection {
@@ -215,7 +215,7 @@ pub enum EffectiveSection {
     Healthy,
     /// Model A, parallel limiting line (Tian 2004, Wu et al. 2008, Chen & Shao 2011):
     /// e = min(h, h_q); with `healthy_below = Some(y_low)` sections below the crack's lowest point
-    /// keep e = h (spec N3, `UncutSections::Healthy`).
+    /// keep e = h (docs/model.md N3, `UncutSections::Healthy`).
     Parallel {
         h_q: f64,
         healthy_below: Option<f64>,
@@ -231,7 +231,7 @@ pub enum EffectiveSection {
 }
 
 impl EffectiveSection {
-    /// The effective section for a crack (spec §3.2). A crack of zero length is `Healthy` (also for
+    /// The effective section for a crack (docs/model.md §3.2). A crack of zero length is `Healthy` (also for
     /// model B, whose limiting line would otherwise cut the tooth already at q → 0⁺).
     ///
     /// Refuses model A when the crack tip is beyond the centre line by h_tip or more, where the tip
@@ -300,7 +300,7 @@ impl EffectiveSection {
     }
 
     /// Effective crack-side half-thickness e(y) of the section through flank point (h, y)
-    /// (spec §3.2).
+    /// (docs/model.md §3.2).
     pub fn crack_side(&self, h: f64, y: f64) -> f64 {
         match self.limit(y) {
             None => h,
@@ -308,7 +308,7 @@ impl EffectiveSection {
         }
     }
 
-    /// Section thickness t(y) = h(y) + e(y) (spec §3.2).
+    /// Section thickness t(y) = h(y) + e(y) (docs/model.md §3.2).
     pub fn thickness(&self, h: f64, y: f64) -> f64 {
         h + self.crack_side(h, y)
     }
@@ -399,7 +399,7 @@ fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     0.5 * (a + b)
 }
 
-/// Crack length at which the tip of a downward crack reaches the root circle r_f (spec P12:
+/// Crack length at which the tip of a downward crack reaches the root circle r_f (docs/model.md P12:
 /// ≈ 1.00 mm, CLP ≈ 26.4 % for the paper's pinion), or `None` when it never does.
 pub fn root_circle_crossing_length(
     tooth: &ToothGeometry,
@@ -456,7 +456,7 @@ mod tests {
         assert!((p.clp - 25.0).abs() < 1e-12);
         let p = path(45.0, CrackOrientation::Downward);
         assert!((p.tip[0] - 0.171e-3).abs() < 0.0005e-3, "{:?}", p.tip);
-        // 22.24251 mm exactly; the spec quotes 22.242 (rounded down in its last digit)
+        // 22.24251 mm exactly; docs/model.md quotes 22.242 (rounded down in its last digit)
         assert!((p.tip[1] - 22.242e-3).abs() < 0.001e-3, "{:?}", p.tip);
         assert!(!p.on_second_segment() && p.vertex.is_none());
         // start point and geometric path length 2 q_v = 3.7844 mm
@@ -537,7 +537,7 @@ mod tests {
         let CrackError::ModelANonPositiveThickness { bound_clp, .. } = e else {
             panic!("{e:?}")
         };
-        // |h_q| = h_tip ≈ 0.72 mm ⇒ CLP ≈ 70 % (spec §3.3)
+        // |h_q| = h_tip ≈ 0.72 mm ⇒ CLP ≈ 70 % (docs/model.md §3.3)
         assert!((bound_clp - 70.0).abs() < 1.0, "{bound_clp}");
         assert!(msg.contains(&format!("{bound_clp:.2} %")), "{msg}");
         // model B accepts the same crack

@@ -862,7 +862,7 @@ impl MeshGeometry {
         })
     }
 
-    /// Contact ratio ε = (s_B − s_A)/p_b (spec §1.3).
+    /// Contact ratio ε = (s_B − s_A)/p_b (docs/model.md §1.3).
     pub fn contact_ratio(&self) -> f64 {
         (self.s_b - self.s_a) / self.base_pitch
     }
@@ -872,23 +872,23 @@ impl MeshGeometry {
         self.s_b - self.s_a
     }
 
-    /// Pinion profile parameter α1 of the contact at s (spec §1.4): α1_p = s/R_b1 − α2_1.
+    /// Pinion profile parameter α1 of the contact at s (docs/model.md §1.4): α1_p = s/R_b1 − α2_1.
     pub fn pinion_alpha1(&self, s: f64) -> f64 {
         s / self.pinion.base_radius - self.pinion.alpha2
     }
 
-    /// Gear profile parameter α1 of the contact at s (spec §1.4): α1_g = (L_FI − s)/R_b2 − α2_2.
+    /// Gear profile parameter α1 of the contact at s (docs/model.md §1.4): α1_g = (L_FI − s)/R_b2 − α2_2.
     pub fn gear_alpha1(&self, s: f64) -> f64 {
         (self.l_fi - s) / self.gear.base_radius - self.gear.alpha2
     }
 
     /// Roll distance since engagement of a tooth whose engagement angle is 0, at pinion angle φ
-    /// already reduced to [0, 2π): d = R_b1 φ (spec §1.4).
+    /// already reduced to [0, 2π): d = R_b1 φ (docs/model.md §1.4).
     pub fn roll_distance(&self, phi: f64) -> f64 {
         self.pinion.base_radius * phi
     }
 
-    /// The pinion teeth in contact at pinion angle φ (rad, any value), closed form of spec §1.4:
+    /// The pinion teeth in contact at pinion angle φ (rad, any value), closed form of docs/model.md §1.4:
     /// tooth n is in contact iff 0 ≤ R_b1((φ − φ_n) mod 2π) < s_B − s_A, φ_n = n·2π/Z1.
     /// Returns (tooth index n, contact position s) for each pair in contact, in engagement order.
     pub fn contacts(&self, phi: f64) -> Contacts {
@@ -941,7 +941,7 @@ impl Contacts {
     }
 }
 
-/// Which piece of a tooth outline a run of points belongs to (spec §1.2).
+/// Which piece of a tooth outline a run of points belongs to (docs/model.md §1.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum OutlinePart {
     /// Root circle arc under the tooth, between the two fillet feet.
@@ -965,7 +965,7 @@ pub struct OutlineRun {
     pub last: usize,
 }
 
-/// A closed outline of one tooth in its tooth frame (h, y) in m (spec §1.1–1.2, paper Figs. 6–7).
+/// A closed outline of one tooth in its tooth frame (h, y) in m (docs/model.md §1.1–1.2, paper Figs. 6–7).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ToothOutline {
     /// Clockwise polygon: from the left fillet foot on the root circle up the left (mirrored)
@@ -984,7 +984,7 @@ impl ToothOutline {
 }
 
 impl ToothGeometry {
-    /// Drawing-ready closed outline of one tooth (spec §1.2, paper Figs. 6–7): both flanks of
+    /// Drawing-ready closed outline of one tooth (docs/model.md §1.2, paper Figs. 6–7): both flanks of
     /// [`ToothGeometry::profile`] (the left one mirrored, h → −h), the tip arc and the root circle
     /// arc between the fillet feet, with `points_per_part` points (at least 2) on each piece.
     /// Fails as [`ToothGeometry::profile`] does.

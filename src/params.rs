@@ -10,11 +10,11 @@ use serde::{Deserialize, Serialize};
 pub struct GearParams {
     /// Number of teeth Z.
     pub teeth: u32,
-    /// Root fillet radius ρ_f (m), circular fillet (spec §1.2).
+    /// Root fillet radius ρ_f (m), circular fillet (docs/model.md §1.2).
     pub fillet_radius: f64,
-    /// Backup ratio m_B = rim thickness / whole depth (spec §0.2); sets the bore radius.
+    /// Backup ratio m_B = rim thickness / whole depth (docs/model.md §0.2); sets the bore radius.
     pub backup_ratio: f64,
-    /// Explicit bore radius r_int (m); `None` = from the backup ratio (spec §0.2) [U].
+    /// Explicit bore radius r_int (m); `None` = from the backup ratio (docs/model.md §0.2) (a decision).
     pub bore_radius: Option<f64>,
     /// Mass m_i (kg).
     pub mass: f64,
@@ -25,7 +25,7 @@ pub struct GearParams {
     pub profile_shift: f64,
 }
 
-/// The gear pair: what both gears share, plus each gear (spec §0.1).
+/// The gear pair: what both gears share, plus each gear (docs/model.md §0.1).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PairParams {
     /// Module m (m).
@@ -46,7 +46,7 @@ pub struct PairParams {
     pub pinion: GearParams,
     /// The driven gear (gear 2), always healthy.
     pub gear: GearParams,
-    /// Shape of both teeth's root fillets (docs/model.md §1.2) [U].
+    /// Shape of both teeth's root fillets (docs/model.md §1.2) (a decision).
     pub root_fillet: RootFillet,
     /// Tip radius of the generating rack ρ_fP / m, used by [`RootFillet::RackGenerated`]
     /// (ISO 53 basic rack: 0.38).
@@ -56,7 +56,7 @@ pub struct PairParams {
 /// Default rack tip radius coefficient ρ_fP / m of the ISO 53 basic rack profile A.
 pub const ISO53_RACK_TIP_RADIUS_COEFFICIENT: f64 = 0.38;
 
-/// Shape of the root fillet between the root circle and the involute (docs/model.md §1.2) [U].
+/// Shape of the root fillet between the root circle and the involute (docs/model.md §1.2) (a decision).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum RootFillet {
@@ -76,7 +76,7 @@ pub struct OperatingParams {
     pub input_torque: f64,
     /// Load torque T2 on the gear (N m).
     pub load_torque: f64,
-    /// Input (pinion) shaft frequency f_s (Hz); the pinion speed is fixed at it (spec §4.5).
+    /// Input (pinion) shaft frequency f_s (Hz); the pinion speed is fixed at it (docs/model.md §4.5).
     pub shaft_frequency: f64,
     /// Tooth friction coefficient μ.
     pub friction_coefficient: f64,
@@ -88,10 +88,10 @@ pub struct OperatingParams {
     pub mesh_damping: f64,
 }
 
-/// The paper's crack path (spec §3.1, Table 1).
+/// The paper's crack path (docs/model.md §3.1, Table 1).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CrackPathParams {
-    /// Total crack path length PL (m) that CLP refers to: CL = CLP · PL (paper eq. (1), spec P21).
+    /// Total crack path length PL (m) that CLP refers to: CL = CLP · PL (paper eq. (1), docs/model.md P21).
     pub path_length: f64,
     /// Slope of each crack segment to the normal of the tooth centre line (rad).
     pub angle: f64,
@@ -123,7 +123,7 @@ impl CrackState {
     }
 }
 
-/// Which limiting line bounds the effective section of a cracked tooth (spec §3.2) [U].
+/// Which limiting line bounds the effective section of a cracked tooth (docs/model.md §3.2) (a decision).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum CrackModel {
@@ -133,27 +133,27 @@ pub enum CrackModel {
     Oblique,
 }
 
-/// Direction of the first crack segment from the top of the fillet (spec §3.1, N4) [U].
+/// Direction of the first crack segment from the top of the fillet (docs/model.md §3.1, N4) (a decision).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum CrackOrientation {
-    /// Segment 1 runs towards the centre line and down towards the root (spec §3.1).
+    /// Segment 1 runs towards the centre line and down towards the root (docs/model.md §3.1).
     Downward,
     /// Segment 1 runs towards the centre line and up towards the tip.
     Upward,
 }
 
-/// How model A treats sections below the crack's lowest point (spec N3) [U].
+/// How model A treats sections below the crack's lowest point (docs/model.md N3) (a decision).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum UncutSections {
-    /// e(y) = min(h(y), h_q) on every section up to the contact point (spec §3.2 as written).
+    /// e(y) = min(h(y), h_q) on every section up to the contact point (docs/model.md §3.2 as written).
     Reduced,
     /// Sections below the crack's lowest point keep their full thickness.
     Healthy,
 }
 
-/// Elastic idealisation of the tooth slice (spec §2.6) [U].
+/// Elastic idealisation of the tooth slice (docs/model.md §2.6) (a decision).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Elasticity {
@@ -163,17 +163,17 @@ pub enum Elasticity {
     PlaneStrain,
 }
 
-/// How the root half angle θ_f of the fillet-foundation term is obtained (spec §2.4, N12) [U].
+/// How the root half angle θ_f of the fillet-foundation term is obtained (docs/model.md §2.4, N12) (a decision).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum RootAngle {
-    /// θ_f = α2 + asin(ρ_f/(r_f+ρ_f)), from the circular-fillet geometry (spec §0.2).
+    /// θ_f = α2 + asin(ρ_f/(r_f+ρ_f)), from the circular-fillet geometry (docs/model.md §0.2).
     Geometric,
     /// θ_f = (1/Z)[π/2 + 2 tan α0 (h* − r_c*) + 2 r_c*/cos α0] (Chen & Shao), h* = h_a* + c*.
     RackCutter,
 }
 
-/// Which normal load the friction force uses (spec §4.3, P2) [U].
+/// Which normal load the friction force uses (docs/model.md §4.3, P2) (a decision).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum FrictionLoad {
@@ -183,7 +183,7 @@ pub enum FrictionLoad {
     Dynamic,
 }
 
-/// The angle of the stiffness-ratio curve (paper Fig. 11, spec §2.8) [U].
+/// The angle of the stiffness-ratio curve (paper Fig. 11, docs/model.md §2.8) (a decision).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum AngleRatio {
@@ -193,7 +193,7 @@ pub enum AngleRatio {
     Polar,
 }
 
-/// Initial conditions of the integration (spec §4.7) [U].
+/// Initial conditions of the integration (docs/model.md §4.7) (a decision).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum InitialConditions {
@@ -203,7 +203,7 @@ pub enum InitialConditions {
     Static,
 }
 
-/// Every modelling choice the spec marks [U], as one typed object.
+/// Every modelling decision the paper leaves open (docs/model.md §7), as one typed object.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModelOptions {
     pub crack_model: CrackModel,
@@ -216,7 +216,7 @@ pub struct ModelOptions {
     pub initial_conditions: InitialConditions,
 }
 
-/// Time integration and signal settings (spec §4.7, §4.8).
+/// Time integration and signal settings (docs/model.md §4.7, §4.8).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SimulationParams {
     /// Sample rate = RK4 step rate (Hz).
@@ -229,8 +229,8 @@ pub struct SimulationParams {
     pub snr_db: f64,
     /// Seed of the ChaCha generator all noise comes from.
     pub seed: u64,
-    /// Sub-sample phase offset of the excitation, as a fraction of one step (spec §4.7, P9).
+    /// Sub-sample phase offset of the excitation, as a fraction of one step (docs/model.md §4.7, P9).
     pub phase_offset: f64,
-    /// Grid points of each tabulated pair-stiffness curve along the line of action (spec §2.5).
+    /// Grid points of each tabulated pair-stiffness curve along the line of action (docs/model.md §2.5).
     pub stiffness_grid_points: usize,
 }

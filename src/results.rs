@@ -22,7 +22,7 @@ pub struct ExperimentResult {
     pub source: String,
     /// Every input value, in the YAML's units, with where it came from.
     pub parameters: Vec<ParameterRow>,
-    /// The modelling choices the spec marks [U], with the chosen value.
+    /// The modelling decisions the paper leaves open (docs/model.md §7), with the chosen value.
     pub assumptions: Vec<Assumption>,
     /// Facts the reader must know to trust the numbers (model validity, contact loss, …).
     pub flags: Vec<Flag>,
@@ -42,13 +42,13 @@ pub struct ParameterRow {
     pub origin: String,
 }
 
-/// A modelling decision that the paper leaves open (spec [U]).
+/// A modelling decision that the paper leaves open (docs/model.md §7).
 #[derive(Debug, Clone, Serialize)]
 pub struct Assumption {
     /// YAML field, e.g. `model.crack_model`.
     pub field: String,
     pub value: String,
-    /// What the choice means and where the spec discusses it.
+    /// What the choice means and where docs/model.md discusses it.
     pub meaning: String,
 }
 
@@ -60,7 +60,7 @@ pub enum FlagLevel {
     Warning,
 }
 
-/// A remark on the validity of results (e.g. spec P12, P13).
+/// A remark on the validity of results (e.g. docs/model.md P12, P13).
 #[derive(Debug, Clone, Serialize)]
 pub struct Flag {
     pub level: FlagLevel,

@@ -1,16 +1,16 @@
 //! Mesh stiffness: potential-energy single-tooth compliances, cracked teeth, pair and mesh
-//! stiffness (paper §3, eqs. (3)–(4); spec §2, §3).
+//! stiffness (paper §3, eqs. (3)–(4); docs/model.md §2, §3).
 //!
 //! The tabulated pair stiffness and the mesh-stiffness assembly below are the interface the
 //! dynamics consumes.
 //!
-//! # Model (spec §2)
+//! # Model (docs/model.md §2)
 //! Each tooth is a non-uniform cantilever along its centre line, clamped at the root circle
 //! (`Profile::root_y`), loaded at the contact point of the involute. The bending, shear and axial
-//! compliances are the general integrals of spec §2.1 over the actual flank (circular fillet,
-//! radial line, involute; spec §1.2), with the section thickness t(y) = h(y) + e(y) of the crack
-//! model (spec §3.2, [`crate::crack`]). The fillet-foundation compliance is Sainsot, Velex &
-//! Duverger (2004) (spec §2.4) and ignores the crack (spec P12). Hertz is constant (spec §2.3).
+//! compliances are the general integrals of docs/model.md §2.1 over the actual flank (circular fillet,
+//! radial line, involute; docs/model.md §1.2), with the section thickness t(y) = h(y) + e(y) of the crack
+//! model (docs/model.md §3.2, [`crate::crack`]). The fillet-foundation compliance is Sainsot, Velex &
+//! Duverger (2004) (docs/model.md §2.4) and ignores the crack (docs/model.md P12). Hertz is constant (docs/model.md §2.3).
 //!
 //! # Numerics
 //! For a given crack state t(y) does not depend on the contact point, so the bending integrand
@@ -31,7 +31,7 @@ use std::collections::HashMap;
 use std::sync::Arc;
 
 /// k_pair(s) of one tooth pair, tabulated on a uniform grid over the contact segment [s_A, s_B]
-/// and linearly interpolated (spec §2.5).
+/// and linearly interpolated (docs/model.md §2.5).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PairStiffnessTable {
     /// First grid position s_A (m).
@@ -84,7 +84,7 @@ pub struct PairContact {
 }
 
 /// The mesh stiffness of a pinion whose teeth each carry their own pair-stiffness curve
-/// (paper eq. (4), spec §2.5).
+/// (paper eq. (4), docs/model.md §2.5).
 #[derive(Debug, Clone)]
 pub struct MeshStiffness {
     pub mesh: MeshGeometry,
@@ -122,13 +122,13 @@ impl MeshStiffness {
 // Potential-energy model
 // ------------------------------------------------------------------------------------------------
 
-/// Grid points of a pair-stiffness table when the experiment does not say (spec §2.5: 801).
+/// Grid points of a pair-stiffness table when the experiment does not say (docs/model.md §2.5: 801).
 pub const DEFAULT_GRID_POINTS: usize = 801;
 
 /// Largest accepted number of grid points of one table.
 pub const MAX_GRID_POINTS: usize = 10_000_000;
 
-/// Shear correction factor of a rectangular section (spec §2.1).
+/// Shear correction factor of a rectangular section (docs/model.md §2.1).
 const SHEAR_FACTOR: f64 = 1.2;
 
 /// Gauss–Legendre order per integration interval.
@@ -143,7 +143,7 @@ const INTERVALS: [usize; 3] = [16, 8, 64];
 const ALPHA_TOLERANCE: f64 = 1e-9;
 
 /// Sainsot, Velex & Duverger (2004) fit coefficients (A, B, C, D, E, F) of L*, M*, P*, Q*
-/// (spec §2.4).
+/// (docs/model.md §2.4).
 const SAINSOT: [[f64; 6]; 4] = [
     [-5.574e-5, -1.9986e-3, -2.3015e-4, 4.7702e-3, 0.0271, 6.8045],
     [60.111e-5, 28.100e-3, -83.431e-4, -9.9256e-3, 0.1624, 0.9086],
@@ -186,7 +186,7 @@ pub enum Gear {
     Gear,
 }
 
-/// The four compliances of one tooth for one load position (m/N), spec §2.1, §2.4.
+/// The four compliances of one tooth for one load position (m/N), docs/model.md §2.1, §2.4.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Compliances {
     /// 1/k_b.
@@ -205,7 +205,7 @@ impl Compliances {
         self.bending + self.shear + self.axial + self.foundation
     }
 
-    /// Single-tooth stiffness 1/(1/k_b + 1/k_s + 1/k_a + 1/k_f), no Hertz (spec §2.8).
+    /// Single-tooth stiffness 1/(1/k_b + 1/k_s + 1/k_a + 1/k_f), no Hertz (docs/model.md §2.8).
     pub fn stiffness(&self) -> f64 {
         1.0 / self.total()
     }
@@ -223,7 +223,7 @@ pub struct PairCompliances {
 }
 
 impl PairCompliances {
-    /// 1/k_pair = 1/k_h + Σ tooth compliances (paper eq. (3), spec §2.5).
+    /// 1/k_pair = 1/k_h + Σ tooth compliances (paper eq. (3), docs/model.md §2.5).
     pub fn total(&self) -> f64 {
         self.hertz + self.pinion.total() + self.gear.total()
     }
@@ -234,7 +234,7 @@ impl PairCompliances {
     }
 }
 
-/// Elastic moduli used by the compliance terms (spec §2.1, §2.6).
+/// Elastic moduli used by the compliance terms (docs/model.md §2.1, §2.6).
 ///
 /// Plane stress (default): all moduli from E. Plane strain changes exactly three terms: bending
 /// (1/k_b), axial (1/k_a) and fillet foundation (1/k_f) use E' = E/(1 − ν²). The shear term keeps
@@ -251,7 +251,7 @@ pub struct ElasticConstants {
 }
 
 impl ElasticConstants {
-    /// Moduli for an idealisation (spec §2.6).
+    /// Moduli for an idealisation (docs/model.md §2.6).
     pub fn new(e: f64, nu: f64, elasticity: Elasticity) -> Self {
         let e_prime = match elasticity {
             Elasticity::PlaneStress => e,
@@ -265,12 +265,12 @@ impl ElasticConstants {
     }
 }
 
-/// Hertzian contact stiffness k_h = π E L / (4 (1 − ν²)) (spec §2.3).
+/// Hertzian contact stiffness k_h = π E L / (4 (1 − ν²)) (docs/model.md §2.3).
 pub fn hertz_stiffness(e: f64, nu: f64, face_width: f64) -> f64 {
     std::f64::consts::PI * e * face_width / (4.0 * (1.0 - nu * nu))
 }
 
-/// The Sainsot fillet-foundation coefficients of one gear (spec §2.4).
+/// The Sainsot fillet-foundation coefficients of one gear (docs/model.md §2.4).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FoundationCoefficients {
     pub l: f64,
@@ -290,7 +290,7 @@ pub struct FoundationCoefficients {
 }
 
 impl FoundationCoefficients {
-    /// X*(h_fi, θ_f) = A/θ_f² + B h_fi² + C h_fi/θ_f + D/θ_f + E h_fi + F (spec §2.4).
+    /// X*(h_fi, θ_f) = A/θ_f² + B h_fi² + C h_fi/θ_f + D/θ_f + E h_fi + F (docs/model.md §2.4).
     pub fn new(tooth: &ToothGeometry) -> Self {
         let h_fi = tooth.root_radius / tooth.bore_radius;
         let th = tooth.root_half_angle;
@@ -317,7 +317,7 @@ impl FoundationCoefficients {
 
     /// 1/k_f = (cos²α1/(E L)) {L* (u_f/S_f)² + M* (u_f/S_f) + P* (1 + Q* tan²α1)} with u_f the
     /// distance from the root circle to where the force line crosses the centre line,
-    /// u_f = y_c − h_c tan α1 − r_f (spec §2.4).
+    /// u_f = y_c − h_c tan α1 − r_f (docs/model.md §2.4).
     pub fn compliance(&self, alpha1: f64, contact: [f64; 2], modulus: f64, face_width: f64) -> f64 {
         let (s, c) = alpha1.sin_cos();
         let tan = s / c;
@@ -387,7 +387,7 @@ impl ToothBase {
     }
 
     /// Gauss–Legendre sum of the four moment integrands over [a, b] of segment `seg`:
-    /// ∫ (1, y', y'²)/t³ dy and ∫ 1/t dy, with dy = y'(u) du (spec §2.1). Also returns the
+    /// ∫ (1, y', y'²)/t³ dy and ∫ 1/t dy, with dy = y'(u) du (docs/model.md §2.1). Also returns the
     /// smallest thickness met and its height.
     fn moments(
         &self,
@@ -432,7 +432,7 @@ struct SectionTable {
 }
 
 impl SectionTable {
-    /// Accumulates the moments along the profile (spec §2.1 numerics). On a non-positive or
+    /// Accumulates the moments along the profile (docs/model.md §2.1 numerics). On a non-positive or
     /// non-finite section returns (smallest thickness, its height).
     fn build(
         base: &ToothBase,
@@ -529,7 +529,7 @@ impl ToothStiffness {
         self.crack.as_ref()
     }
 
-    /// The effective-section model of this tooth (spec §3.2).
+    /// The effective-section model of this tooth (docs/model.md §3.2).
     pub fn section(&self) -> EffectiveSection {
         self.table.section
     }
@@ -553,19 +553,19 @@ impl ToothStiffness {
     }
 
     /// Bending, shear, axial and foundation compliances for the load at involute parameter α1
-    /// (= the angle between the force and the normal to the centre line, spec §1.1), spec §2.1, §2.4.
+    /// (= the angle between the force and the normal to the centre line, docs/model.md §1.1), docs/model.md §2.1, §2.4.
     pub fn compliances(&self, alpha1: f64) -> Result<Compliances, StiffnessError> {
         let a = self.check_alpha1(alpha1)?;
         Ok(self.compliances_in_range(a, false))
     }
 
-    /// Single-tooth stiffness at α1 (no Hertz), spec §2.8.
+    /// Single-tooth stiffness at α1 (no Hertz), docs/model.md §2.8.
     pub fn stiffness(&self, alpha1: f64) -> Result<f64, StiffnessError> {
         Ok(self.compliances(alpha1)?.stiffness())
     }
 
     /// Spec §2.1: 1/k_b = ∫ [cos α1 (y_c − y) − h_c sin α1]²/(E I) dy, 1/k_s = ∫ 1.2 cos²α1/(G A) dy,
-    /// 1/k_a = ∫ sin²α1/(E A) dy from the clamp (or the base circle) to the contact; plus spec §2.4.
+    /// 1/k_a = ∫ sin²α1/(E A) dy from the clamp (or the base circle) to the contact; plus docs/model.md §2.4.
     fn compliances_in_range(&self, a: f64, from_base: bool) -> Compliances {
         let b = &*self.base;
         let [h_c, y_c] = b.involute().point(a);
@@ -634,17 +634,17 @@ impl PairStiffness {
         }
     }
 
-    /// All compliances of the pair at contact position s (m from F), spec §1.4, §2.5.
+    /// All compliances of the pair at contact position s (m from F), docs/model.md §1.4, §2.5.
     pub fn compliances(&self, s: f64) -> Result<PairCompliances, StiffnessError> {
         Ok(self.compliances_in_range(self.check_s(s)?))
     }
 
-    /// k_pair(s) = 1/(1/k_h + Σ_{p,g} (1/k_b + 1/k_s + 1/k_a + 1/k_f)) (paper eq. (3), spec §2.5).
+    /// k_pair(s) = 1/(1/k_h + Σ_{p,g} (1/k_b + 1/k_s + 1/k_a + 1/k_f)) (paper eq. (3), docs/model.md §2.5).
     pub fn at(&self, s: f64) -> Result<f64, StiffnessError> {
         Ok(self.compliances(s)?.stiffness())
     }
 
-    /// k_pair tabulated at `points` equally spaced positions over [s_A, s_B] (spec §2.5).
+    /// k_pair tabulated at `points` equally spaced positions over [s_A, s_B] (docs/model.md §2.5).
     pub fn table(&self, points: usize) -> Result<PairStiffnessTable, StiffnessError> {
         check_points(points)?;
         Ok(self.table_with(points, &self.hertz_and_gear(points)))
@@ -842,20 +842,20 @@ impl PairValidity {
     }
 }
 
-/// Validity flags of a crack for the beam model (spec P12).
+/// Validity flags of a crack for the beam model (docs/model.md P12).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CrackValidity {
     /// Requested crack length (m).
     pub crack_length: f64,
     /// CLP (%).
     pub clp: f64,
-    /// The length exceeded the geometric path and was clipped (spec §3.1).
+    /// The length exceeded the geometric path and was clipped (docs/model.md §3.1).
     pub clipped: bool,
-    /// The tip lies inside the root circle (rim); from CLP ≈ 26.4 % (spec P12).
+    /// The tip lies inside the root circle (rim); from CLP ≈ 26.4 % (docs/model.md P12).
     pub tip_below_root_circle: bool,
     /// The tip lies below the height of the beam clamp y_root (CLP ≳ 33 %).
     pub tip_below_clamp: bool,
-    /// The crack has passed the centre line (segment 2, CLP > ≈ 50 %), spec P12.
+    /// The crack has passed the centre line (segment 2, CLP > ≈ 50 %), docs/model.md P12.
     pub on_second_segment: bool,
     /// The error the stiffness functions return for this crack, if they refuse it.
     pub refused: Option<String>,
@@ -878,7 +878,7 @@ pub struct CrackThresholds {
     pub path_length: f64,
     /// Geometric path 2 q_v (m); longer cracks are clipped.
     pub geometric_length: f64,
-    /// The tip first reaches the root circle (spec P12).
+    /// The tip first reaches the root circle (docs/model.md P12).
     pub root_circle: Option<f64>,
     /// The tip reaches the clamp height y_root.
     pub clamp: Option<f64>,
@@ -888,7 +888,7 @@ pub struct CrackThresholds {
     pub model_a_limit: Option<f64>,
 }
 
-/// The single-tooth stiffness ratio curve (paper Fig. 11, spec §2.8).
+/// The single-tooth stiffness ratio curve (paper Fig. 11, docs/model.md §2.8).
 #[derive(Debug, Clone, PartialEq)]
 pub struct StiffnessRatioCurve {
     /// AR definition used.
@@ -1016,12 +1016,12 @@ impl StiffnessModel {
         &self.options
     }
 
-    /// Hertzian contact stiffness k_h (N/m), spec §2.3.
+    /// Hertzian contact stiffness k_h (N/m), docs/model.md §2.3.
     pub fn hertz(&self) -> f64 {
         self.hertz
     }
 
-    /// Moduli of the compliance terms (spec §2.6).
+    /// Moduli of the compliance terms (docs/model.md §2.6).
     pub fn elastic(&self) -> ElasticConstants {
         self.pinion.elastic
     }
@@ -1031,7 +1031,7 @@ impl StiffnessModel {
         PairValidity::of(&self.mesh)
     }
 
-    /// Sainsot coefficients of one gear (spec §2.4).
+    /// Sainsot coefficients of one gear (docs/model.md §2.4).
     pub fn foundation(&self, which: Gear) -> FoundationCoefficients {
         self.base(which).foundation
     }
@@ -1043,7 +1043,7 @@ impl StiffnessModel {
         }
     }
 
-    /// The crack of length `crack_length` (m) on a tooth of `which` (spec §3.1).
+    /// The crack of length `crack_length` (m) on a tooth of `which` (docs/model.md §3.1).
     pub fn crack_path_of(
         &self,
         which: Gear,
@@ -1057,12 +1057,12 @@ impl StiffnessModel {
         )?)
     }
 
-    /// The pinion crack of length `crack_length` (m), for drawing (paper Fig. 7), spec §3.1.
+    /// The pinion crack of length `crack_length` (m), for drawing (paper Fig. 7), docs/model.md §3.1.
     pub fn crack_path(&self, crack_length: f64) -> Result<CrackPath, StiffnessError> {
         self.crack_path_of(Gear::Pinion, crack_length)
     }
 
-    /// One tooth of `which` with a crack of length `crack_length` (m; 0 = healthy), spec §3.
+    /// One tooth of `which` with a crack of length `crack_length` (m; 0 = healthy), docs/model.md §3.
     pub fn tooth(&self, which: Gear, crack_length: f64) -> Result<ToothStiffness, StiffnessError> {
         let base = self.base(which).clone();
         let path = self.crack_path_of(which, crack_length)?;
@@ -1102,7 +1102,7 @@ impl StiffnessModel {
         })
     }
 
-    /// Compliances (m/N) of a tooth of `which` with crack `crack_length` loaded at α1 (spec §2.1–2.4).
+    /// Compliances (m/N) of a tooth of `which` with crack `crack_length` loaded at α1 (docs/model.md §2.1–2.4).
     pub fn tooth_compliances(
         &self,
         which: Gear,
@@ -1112,7 +1112,7 @@ impl StiffnessModel {
         self.tooth(which, crack_length)?.compliances(alpha1)
     }
 
-    /// Single-tooth pinion stiffness (no Hertz) at α1 (spec §2.8).
+    /// Single-tooth pinion stiffness (no Hertz) at α1 (docs/model.md §2.8).
     pub fn single_tooth_stiffness(
         &self,
         crack_length: f64,
@@ -1136,7 +1136,7 @@ impl StiffnessModel {
         self.pair(crack_length)?.at(s)
     }
 
-    /// k_pair of one crack state on `points` grid points over [s_A, s_B] (spec §2.5).
+    /// k_pair of one crack state on `points` grid points over [s_A, s_B] (docs/model.md §2.5).
     pub fn pair_table(
         &self,
         crack_length: f64,
@@ -1176,7 +1176,7 @@ impl StiffnessModel {
     }
 
     /// The mesh stiffness of a whole crack state: every pinion tooth its own pair table, identical
-    /// states sharing one table (paper eq. (4), spec §2.5, §3.4).
+    /// states sharing one table (paper eq. (4), docs/model.md §2.5, §3.4).
     pub fn mesh_stiffness(
         &self,
         state: &CrackState,
@@ -1210,7 +1210,7 @@ impl StiffnessModel {
         })
     }
 
-    /// Thresholds of the validity flags for the pinion (spec P12).
+    /// Thresholds of the validity flags for the pinion (docs/model.md P12).
     pub fn crack_thresholds(&self) -> Result<CrackThresholds, StiffnessError> {
         let tooth = &self.pinion.geometry;
         let params = &self.key.crack;
@@ -1236,7 +1236,7 @@ impl StiffnessModel {
         })
     }
 
-    /// Validity flags of a pinion crack (spec P12). Errors only for a length that is not a finite
+    /// Validity flags of a pinion crack (docs/model.md P12). Errors only for a length that is not a finite
     /// number ≥ 0; a crack the model refuses is reported in `refused`.
     pub fn crack_validity(&self, crack_length: f64) -> Result<CrackValidity, StiffnessError> {
         let path = self.crack_path(crack_length)?;
@@ -1257,7 +1257,7 @@ impl StiffnessModel {
     }
 
     /// The pinion's single-tooth stiffness at `positions` equally spaced angle ratios from the
-    /// start of the involute (AR = 0) to the tip (AR = 1), paper Fig. 11, spec §2.8:
+    /// start of the involute (AR = 0) to the tip (AR = 1), paper Fig. 11, docs/model.md §2.8:
     /// roll AR = (ε − ε_0)/(ε_tip − ε_0) with ε = α1 + α2, or polar AR = (θ − θ_0)/(θ_tip − θ_0),
     /// θ = ε − atan ε; ε_0 = 0 when the involute starts on the base circle.
     pub fn stiffness_ratio_curve(
@@ -1391,7 +1391,7 @@ mod tests {
     }
 
     /// Spec §2.2 closed forms (beam from the base circle), with the crack-side half-thickness
-    /// ratio `e(S)` (e = S for a healthy tooth; the Wu et al. model-A forms of spec §3.2 otherwise).
+    /// ratio `e(S)` (e = S for a healthy tooth; the Wu et al. model-A forms of docs/model.md §3.2 otherwise).
     fn closed_forms(
         t: &ToothGeometry,
         a1: f64,
@@ -1553,7 +1553,7 @@ mod tests {
 
     #[test]
     fn force_line_crosses_the_centre_line_at_rb_over_cos_alpha1() {
-        // u_f = y_c − h_c tan α1 − r_f = R_b / cos α1 − r_f (spec §2.4)
+        // u_f = y_c − h_c tan α1 − r_f = R_b / cos α1 − r_f (docs/model.md §2.4)
         let g = model().mesh().pinion.clone();
         for a in [0.0, 0.078, 0.3, 0.489] {
             let [h, y] = g.involute_point(a);
@@ -1587,7 +1587,7 @@ mod tests {
     }
 
     /// Continuous TVMS statistics of one cracked pinion tooth among healthy ones:
-    /// (minimum, maximum, mean of the healthy mesh, largest relative drop), spec §2.7, §3.2, N2.
+    /// (minimum, maximum, mean of the healthy mesh, largest relative drop), docs/model.md §2.7, §3.2, N2.
     fn tvms_stats(m: &StiffnessModel, crack_length: f64) -> (f64, f64, f64, f64) {
         let mesh = m.mesh();
         let (sa, sb, pb) = (mesh.s_a, mesh.s_b, mesh.base_pitch);
@@ -1686,7 +1686,7 @@ mod tests {
 
     #[test]
     fn model_variants_match_the_spec_notes() {
-        // Model B, spec §3.2: max TVMS drop 12.5 % at 25 %, 26.7 % at 45 %; N4: 29.4 % upward.
+        // Model B, docs/model.md §3.2: max TVMS drop 12.5 % at 25 %, 26.7 % at 45 %; N4: 29.4 % upward.
         let b = model_with(&ModelOptions {
             crack_model: CrackModel::Oblique,
             ..options()
@@ -1738,7 +1738,7 @@ mod tests {
 
     #[test]
     fn rack_cutter_root_angle_raises_the_mean_by_5_7_percent() {
-        // spec N12 / §2.4 pitfall (ii)
+        // docs/model.md N12 / §2.4 pitfall (ii)
         let rc = model_with(&ModelOptions {
             root_angle: RootAngle::RackCutter,
             ..options()

@@ -31,7 +31,7 @@ pub fn to_mm(v: f64) -> f64 {
     v * 1e3
 }
 
-/// Metres to micrometres, for display (the paper's "(m)" displacement axes are µm, spec P3/P4).
+/// Metres to micrometres, for display (the paper's "(m)" displacement axes are µm, docs/model.md P3/P4).
 pub fn to_um(v: f64) -> f64 {
     v * 1e6
 }

@@ -1,4 +1,4 @@
-//! Invariants of the six-DOF dynamics through the public API (spec §4).
+//! Invariants of the six-DOF dynamics through the public API (docs/model.md §4).
 
 use gearcrack::dynamics::{
     ContactFrame, DynamicsError, ModeKind, Response, check_sampling, friction, moment_arms,
@@ -41,7 +41,7 @@ fn mesh() -> MeshGeometry {
     MeshGeometry::new(&paper_pair(), RootAngle::Geometric).unwrap()
 }
 
-/// Smooth k_pair(s): parabolas through the healthy values of spec §2.7 (1.633e8 at A, 2.375e8
+/// Smooth k_pair(s): parabolas through the healthy values of docs/model.md §2.7 (1.633e8 at A, 2.375e8
 /// at P, 1.615e8 at B), scaled.
 fn healthy_like(mesh: &MeshGeometry, scale: f64) -> Arc<PairStiffnessTable> {
     let (sa, sb, sp) = (mesh.s_a, mesh.s_b, mesh.s_p);
@@ -118,7 +118,7 @@ fn revolutions_two_and_three_agree() {
 #[test]
 fn the_mean_deflection_is_the_static_deflection() {
     // Without friction the periodic response balances on average: mean F_m = F_N (q-equation)
-    // and mean y1 = mean F_m / K_B = F_N/K_B = 3.24 µm (spec §4.4), whatever K_T(φ) does.
+    // and mean y1 = mean F_m / K_B = F_N/K_B = 3.24 µm (docs/model.md §4.4), whatever K_T(φ) does.
     // (Constant K_T, where y1 itself settles at F_N/K_B, is a unit test: a K_T that is
     // constant across the single/double-contact switch cannot be built from pair tables.)
     let mut op = paper_op();
@@ -197,7 +197,7 @@ fn response_summary_matches_the_record() {
     // slightly)
     let mean = r.mesh_force.iter().sum::<f64>() / r.mesh_force.len() as f64;
     assert!((mean - 2128.4).abs() < 0.05 * 2128.4, "mean F_m = {mean}");
-    // the mean of y1 is the static deflection, not removed here (spec §4.8)
+    // the mean of y1 is the static deflection, not removed here (docs/model.md §4.8)
     let y_mean = r.y1.iter().sum::<f64>() / r.y1.len() as f64;
     assert!((y_mean - mean / 6.56e8).abs() < 1e-3 * y_mean);
 }
@@ -266,7 +266,7 @@ fn friction_dissipates_and_points_away_from_the_pitch_point_on_the_driver() {
     let mut checked = 0;
     let mut check = |contacts: &[PairContact]| {
         let fr = friction(&m, mu, f_n, contacts);
-        // friction power at the nominal speeds (spec N6)
+        // friction power at the nominal speeds (docs/model.md N6)
         let power = fr.m1 * omega1 + fr.m2 * omega2;
         assert!(power <= 1e-9, "power {power} W at {contacts:?}");
         for c in contacts {
@@ -342,7 +342,7 @@ fn natural_frequencies_and_sampling_of_the_paper_model() {
     // x modes: √(K_B/m) undamped
     let gear_x = (6.56e8f64 / 0.4439).sqrt() / (2.0 * std::f64::consts::PI);
     assert!((modes[2].undamped_frequency_hz - gear_x).abs() < 1e-6 * gear_x);
-    // 400 kHz resolves the highest mode at the maximum K_T (spec P14) ...
+    // 400 kHz resolves the highest mode at the maximum K_T (docs/model.md P14) ...
     check_sampling(&paper_pair(), &paper_op(), &paper_sim(0.0), &m, 4.13e8).unwrap();
     // ... 200 kHz does not: 13.4 kHz needs ≥ 268 kHz for 20 samples per period
     let mut sim = paper_sim(0.0);

@@ -1,4 +1,4 @@
-//! The whole physics chain against the spec's reference numbers (spec §2.7, §4.4, §9), with the
+//! The whole physics chain against the reference numbers (docs/model.md §2.7, §4.4, §9), with the
 //! paper's parameters read from the repository's experiment files.
 
 use gearcrack::dynamics;
@@ -46,11 +46,11 @@ fn healthy_response_matches_the_reference_implementation() {
     let (x, r) = clean(&exp, &CrackState::healthy(exp.pair.pinion.teeth));
     assert_eq!(x.len(), 20_000, "two kept revolutions at 400 kHz");
     let ind = indicators::reference_indicators(&x).unwrap();
-    // spec §9: healthy clean-signal RMS 6.05e-7 m, Peak 1.60e-6 m, KU 3.29 (N7: ≥ 1 % tolerance)
+    // docs/model.md §9: healthy clean-signal RMS 6.05e-7 m, Peak 1.60e-6 m, KU 3.29 (N7: ≥ 1 % tolerance)
     assert!(within(ind.rms, 6.05e-7, 0.01), "RMS {}", ind.rms);
     assert!(within(ind.peak, 1.60e-6, 0.02), "Peak {}", ind.peak);
     assert!(within(ind.ku, 3.29, 0.02), "KU {}", ind.ku);
-    // spec §4.4: healthy mesh force within [1127, 3219] N (N7: ≈ 1 % between implementations)
+    // docs/model.md §4.4: healthy mesh force within [1127, 3219] N (N7: ≈ 1 % between implementations)
     assert!(
         within(r.mesh_force_min, 1127.0, 0.01),
         "min F_m {}",
@@ -62,14 +62,14 @@ fn healthy_response_matches_the_reference_implementation() {
         r.mesh_force_max
     );
     assert!(!r.contact_loss);
-    // static deflection F_N / K_B = 3.24 µm is the mean of y1 (spec §4.4)
+    // static deflection F_N / K_B = 3.24 µm is the mean of y1 (docs/model.md §4.4)
     let mean = r.y1.iter().sum::<f64>() / r.y1.len() as f64;
     assert!(within(mean, 3.2445e-6, 0.005), "mean y1 {mean}");
 }
 
 #[test]
 fn a_deep_crack_dips_the_mesh_force_below_zero() {
-    // spec §4.4 / P13: at CLP 45 % (model A) the linear mesh force dips to ≈ −67 N
+    // docs/model.md §4.4 / P13: at CLP 45 % (model A) the linear mesh force dips to ≈ −67 N
     let exp = paper();
     let mut cracks = CrackState::healthy(exp.pair.pinion.teeth);
     cracks.lengths[0] = 0.45 * exp.crack_path.path_length;

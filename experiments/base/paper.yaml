@@ -14,20 +14,20 @@ gear_pair:                       # paper Table 1
   pinion:
     teeth: 25
     fillet_radius_mm: 0.4
-    backup_ratio: 3.3            # bore radius = r_f − 3.3·h_t = 7.65 mm (spec §0.2)
+    backup_ratio: 3.3            # bore radius = r_f − 3.3·h_t = 7.65 mm (docs/model.md §0.2)
     mass_kg: 0.3083              # Table 4
     inertia_kg_m2: 9.633e-5      # Table 4
     profile_shift_coefficient: 0.0 # x: the paper's standard tooth (docs/model.md §0.2)
   gear:
     teeth: 30
     fillet_radius_mm: 0.4
-    backup_ratio: 3.3            # assumed equal to the pinion's (spec §0.2, P16)
+    backup_ratio: 3.3            # assumed equal to the pinion's (docs/model.md §0.2, P16)
     mass_kg: 0.4439
     inertia_kg_m2: 1.998e-4
     profile_shift_coefficient: 0.0
 
 crack_path:                      # paper Table 1, eq. (1)
-  path_length_mm: 3.8            # PL: CL = CLP × 3.8 mm (Table 2, spec P21)
+  path_length_mm: 3.8            # PL: CL = CLP × 3.8 mm (Table 2, docs/model.md P21)
   angle_deg: 20.0                # slope of each segment to the normal of the centre line
 
 operating:                       # paper Table 4
@@ -39,27 +39,27 @@ operating:                       # paper Table 4
   bearing_damping_n_s_per_m: 1.8e3
   mesh_damping_n_s_per_m: 67.0
 
-simulation:                      # paper §5.1, spec §4.7–4.8
+simulation:                      # paper §5.1, docs/model.md §4.7–4.8
   sample_rate_hz: 400000.0       # RK4 step = 2.5 µs; 10 000 samples per pinion revolution
   revolutions: 3
   kept_revolutions: 2            # the first revolution carries the start-up transient
   snr_db: 20.0                   # white Gaussian noise on the AC power; .inf = no noise
   seed: 2018
-  phase_offset_steps: 0.37       # sub-sample phase of the excitation (spec §4.7, P9)
-  stiffness_grid_points: 801     # k_pair tabulated over [s_A, s_B] (spec §2.5)
+  phase_offset_steps: 0.37       # sub-sample phase of the excitation (docs/model.md §4.7, P9)
+  stiffness_grid_points: 801     # k_pair tabulated over [s_A, s_B] (docs/model.md §2.5)
 
-model:                           # the choices the spec marks [U]
-  crack_model: parallel          # parallel (model A) | oblique (model B), spec §3.2
-  crack_orientation: downward    # downward | upward, spec §3.1, N4
-  uncut_sections: reduced        # reduced | healthy, spec N3
-  elasticity: plane_stress       # plane_stress | plane_strain, spec §2.6
-  root_angle: geometric          # geometric | rack_cutter, spec §2.4, N12
+model:                           # the decisions the paper leaves open (docs/model.md §7)
+  crack_model: parallel          # parallel (model A) | oblique (model B), docs/model.md §3.2
+  crack_orientation: downward    # downward | upward, docs/model.md §3.1, N4
+  uncut_sections: reduced        # reduced | healthy, docs/model.md N3
+  elasticity: plane_stress       # plane_stress | plane_strain, docs/model.md §2.6
+  root_angle: geometric          # geometric | rack_cutter, docs/model.md §2.4, N12
   root_fillet: circular          # circular (the paper's) | rack_generated (trochoid of the rack tip), docs/model.md §1.2
-  friction_load: static          # static (eq. (8): μ·LSR·F_N) | dynamic (μ·LSR·F_m), spec P2
-  angle_ratio: roll              # roll | polar, the AR of Fig. 11, spec §2.8
-  initial_conditions: zero       # zero | static, spec §4.7
+  friction_load: static          # static (eq. (8): μ·LSR·F_N) | dynamic (μ·LSR·F_m), docs/model.md P2
+  angle_ratio: roll              # roll | polar, the AR of Fig. 11, docs/model.md §2.8
+  initial_conditions: zero       # zero | static, docs/model.md §4.7
 
-analysis:                        # spec §5.2–5.3
+analysis:                        # docs/model.md §5.2–5.3
   spectrum_band_khz: [0.0, 20.0] # band of "the peak of the spectrum"
   peak_prominence_ratio: 0.1     # a spectral peak counts if its prominence ≥ 10 % of the band maximum
-  condition_max_frequency_khz: 20.0  # mesh harmonics kept in the regular signal (spec §5.3)
+  condition_max_frequency_khz: 20.0  # mesh harmonics kept in the regular signal (docs/model.md §5.3)

@@ -1,6 +1,6 @@
-//! Static loads, load sharing and tooth friction (paper eqs. (5)–(14); spec §4.1–4.3).
+//! Static loads, load sharing and tooth friction (paper eqs. (5)–(14); docs/model.md §4.1–4.3).
 //!
-//! Frame of paper Fig. 21 used here (spec §4.3): origin at F (tangency of the line of action with
+//! Frame of paper Fig. 21 used here (docs/model.md §4.3): origin at F (tangency of the line of action with
 //! the pinion base circle), `y` along the line of action from F towards I, `x` perpendicular to it
 //! with `x̂` = direction F → O1 (the pinion centre lies on the +x side). A contact at position s
 //! is the point (0, s). Moments are positive in each gear's own sense of rotation (θ1, θ2).
@@ -9,7 +9,7 @@ use crate::geometry::MeshGeometry;
 use crate::stiffness::PairContact;
 
 /// Static normal load on the line of action, F_N = F_T / cos α0 with F_T = T_p / R_p
-/// (paper eqs. (6)–(7)); equals T_p / R_b1 (spec §4.1).
+/// (paper eqs. (6)–(7)); equals T_p / R_b1 (docs/model.md §4.1).
 pub fn static_normal_load(input_torque: f64, pitch_radius: f64, pressure_angle: f64) -> f64 {
     let transmitted = input_torque / pitch_radius;
     transmitted / pressure_angle.cos()
@@ -43,7 +43,7 @@ pub struct ContactFrame {
 }
 
 impl ContactFrame {
-    /// The frame of a mesh (spec §1.3: L_FI = a sin α0, O1F and O2I perpendicular to the LOA).
+    /// The frame of a mesh (docs/model.md §1.3: L_FI = a sin α0, O1F and O2I perpendicular to the LOA).
     pub fn new(mesh: &MeshGeometry) -> Self {
         Self {
             o1: [mesh.pinion.base_radius, 0.0],
@@ -73,7 +73,7 @@ fn norm(a: [f64; 2]) -> f64 {
 
 /// Moment arm |OC| sin ∠(OC, OT) of a contact point C about the centre O, with T the tangency
 /// point of the same gear: the angle from the dot product, paper eq. (10) with the bracket of
-/// spec P20, φ = arccos[(OC·OT) / (‖OT‖ ‖OC‖)], then the arm of eqs. (11)–(14).
+/// docs/model.md P20, φ = arccos[(OC·OT) / (‖OT‖ ‖OC‖)], then the arm of eqs. (11)–(14).
 fn arm(centre: [f64; 2], tangency: [f64; 2], contact: [f64; 2]) -> f64 {
     let oc = sub(contact, centre);
     let ot = sub(tangency, centre);
@@ -84,14 +84,14 @@ fn arm(centre: [f64; 2], tangency: [f64; 2], contact: [f64; 2]) -> f64 {
 /// Friction moment arms (pinion, gear) of a contact at position s on the line of action, computed
 /// literally from the contact geometry, paper eqs. (10)–(14): pinion FG = |O1G| sin φ1 with
 /// φ1 = ∠(O1G, O1F), gear IG = |O2G| sin φ4 with φ4 = ∠(O2G, O2I). They equal s and L_FI − s
-/// (spec §4.3).
+/// (docs/model.md §4.3).
 pub fn moment_arms(mesh: &MeshGeometry, s: f64) -> (f64, f64) {
     let frame = ContactFrame::new(mesh);
     let g = frame.contact_point(s);
     (arm(frame.o1, frame.f, g), arm(frame.o2, frame.i, g))
 }
 
-/// Sliding sign λ of a contact at s (spec §4.3): +1 in approach (s < s_P), −1 in recess
+/// Sliding sign λ of a contact at s (docs/model.md §4.3): +1 in approach (s < s_P), −1 in recess
 /// (s > s_P), 0 at the pitch point itself, where the nominal sliding velocity vanishes.
 pub fn sliding_sign(mesh: &MeshGeometry, s: f64) -> f64 {
     if s < mesh.s_p {
@@ -103,7 +103,7 @@ pub fn sliding_sign(mesh: &MeshGeometry, s: f64) -> f64 {
     }
 }
 
-/// Friction forces and moments on both gears (spec §4.3). Forces along `x` (N), moments in each
+/// Friction forces and moments on both gears (docs/model.md §4.3). Forces along `x` (N), moments in each
 /// gear's sense of rotation (N m).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct FrictionLoads {
@@ -118,7 +118,7 @@ pub struct FrictionLoads {
 }
 
 /// What friction needs to know about the geometry of one contact: its sliding sign and its
-/// moment arms (spec §4.3, paper eqs. (10)–(14)).
+/// moment arms (docs/model.md §4.3, paper eqs. (10)–(14)).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ContactArms {
     /// Sliding sign λ ([`sliding_sign`]).
@@ -150,8 +150,8 @@ impl ContactArms {
     }
 }
 
-/// Friction of the pairs in contact, spec §4.3 with paper eq. (8): per pair F_f,i = μ LSR_i N
-/// (N = `normal_load`: the static F_N by default, spec P2), F1 = Σ λ_i F_f,i, F2 = −F1,
+/// Friction of the pairs in contact, docs/model.md §4.3 with paper eq. (8): per pair F_f,i = μ LSR_i N
+/// (N = `normal_load`: the static F_N by default, docs/model.md P2), F1 = Σ λ_i F_f,i, F2 = −F1,
 /// M1 = Σ λ_i F_f,i X_1,i, M2 = −Σ λ_i F_f,i X_2,i with the arms X of paper eqs. (10)–(14).
 pub fn friction(
     mesh: &MeshGeometry,
@@ -164,7 +164,7 @@ pub fn friction(
 }
 
 /// [`friction`] with the sign and arms of each contact already known (`arms[i]` belongs to
-/// `contacts[i]`), spec §4.3 and paper eq. (8).
+/// `contacts[i]`), docs/model.md §4.3 and paper eq. (8).
 pub fn friction_with_arms(
     mu: f64,
     normal_load: f64,

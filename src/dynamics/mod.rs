@@ -1,12 +1,12 @@
-//! Six-DOF gear-pair dynamics with tooth friction, integrated by RK4 (paper §4, eqs. (5)–(20); spec §4).
+//! Six-DOF gear-pair dynamics with tooth friction, integrated by RK4 (paper §4, eqs. (5)–(20); docs/model.md §4).
 //!
 //! - [`friction`]: static load, load sharing, moment arms and friction (paper eqs. (5)–(14),
-//!   spec §4.1–4.3).
-//! - [`simulate`]: paper eqs. (15)–(20) with the corrections of spec §4.4, excitation at the
-//!   nominal pinion angle (spec §4.5), fixed-step RK4 at the sample rate (spec §4.7).
-//! - [`natural_frequencies`], [`check_sampling`]: the linearised model (spec §4.6, P14).
+//!   docs/model.md §4.1–4.3).
+//! - [`simulate`]: paper eqs. (15)–(20) with the corrections of docs/model.md §4.4, excitation at the
+//!   nominal pinion angle (docs/model.md §4.5), fixed-step RK4 at the sample rate (docs/model.md §4.7).
+//! - [`natural_frequencies`], [`check_sampling`]: the linearised model (docs/model.md §4.6, P14).
 //!
-//! Production coordinates (spec §4.5): (x1, x2, y1, y2, q, p) with the relative coordinate
+//! Production coordinates (docs/model.md §4.5): (x1, x2, y1, y2, q, p) with the relative coordinate
 //! q = R_b1 θ1 − R_b2 θ2 and the rigid-body coordinate p = I1 θ1/R_b1 + I2 θ2/R_b2. They are a
 //! linear change of the paper's (x1, x2, y1, y2, θ1, θ2) that keeps the mesh deflection
 //! δ = q − y1 + y2 free of the cancellation R_b1 θ1 − R_b2 θ2 (θ grows to ≈ 19 rad while
@@ -44,11 +44,11 @@ pub enum DynamicsError {
     Numerical(String),
 }
 
-/// The simulated response over the kept revolutions (spec §4.7, §4.8).
+/// The simulated response over the kept revolutions (docs/model.md §4.7, §4.8).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Response {
     /// Pinion displacement y1 along the line of action (m) at every kept sample; the mean (the
-    /// static deflection) is NOT removed (the signal stage does it, spec §4.8, P6).
+    /// static deflection) is NOT removed (the signal stage does it, docs/model.md §4.8, P6).
     pub y1: Vec<f64>,
     /// Mesh force F_m = K_T δ + C_T δ̇ (N) at the same samples.
     pub mesh_force: Vec<f64>,
@@ -61,7 +61,7 @@ pub struct Response {
     /// Largest mesh force over the kept record (N).
     pub mesh_force_max: f64,
     /// True when F_m < 0 somewhere in the kept record: momentary separation, which the paper's
-    /// linear mesh law does not model (spec P13).
+    /// linear mesh law does not model (docs/model.md P13).
     pub contact_loss: bool,
     /// Mean K_T over the sample instants of a revolution (N/m).
     pub mesh_stiffness_mean: f64,
@@ -69,7 +69,7 @@ pub struct Response {
     pub mesh_stiffness_max: f64,
 }
 
-/// Validates the sample rate (spec §4.7).
+/// Validates the sample rate (docs/model.md §4.7).
 pub(crate) fn check_sample_rate(sim: &SimulationParams) -> Result<(), DynamicsError> {
     require(
         sim.sample_rate > 0.0 && sim.sample_rate.is_finite(),
@@ -78,7 +78,7 @@ pub(crate) fn check_sample_rate(sim: &SimulationParams) -> Result<(), DynamicsEr
     )
 }
 
-/// Validates the revolution counts and the phase offset (spec §4.7).
+/// Validates the revolution counts and the phase offset (docs/model.md §4.7).
 fn check_revolutions(sim: &SimulationParams) -> Result<(), DynamicsError> {
     require(
         sim.kept_revolutions >= 1,
@@ -90,7 +90,7 @@ fn check_revolutions(sim: &SimulationParams) -> Result<(), DynamicsError> {
         "simulation.kept_revolutions",
         format!(
             "({}) must be smaller than `revolutions` ({}): at least the first revolution carries \
-             the start-up transient and is discarded (spec §4.7)",
+             the start-up transient and is discarded (docs/model.md §4.7)",
             sim.kept_revolutions, sim.revolutions
         ),
     )?;
@@ -108,7 +108,7 @@ fn check_revolutions(sim: &SimulationParams) -> Result<(), DynamicsError> {
 const MAX_STEPS: f64 = 1e8;
 
 /// N = sample_rate / shaft_frequency, which must be an integer so that the excitation repeats
-/// exactly every revolution on the sample grid (spec §4.7, P9).
+/// exactly every revolution on the sample grid (docs/model.md §4.7, P9).
 fn samples_per_revolution(
     sim: &SimulationParams,
     op: &OperatingParams,
@@ -120,7 +120,7 @@ fn samples_per_revolution(
         "simulation.sample_rate_hz",
         format!(
             "/ `shaft_frequency_hz` = {} Hz / {} Hz = {ratio} samples per revolution must be an \
-             integer, so that the excitation repeats exactly on the sample grid (spec §4.7); \
+             integer, so that the excitation repeats exactly on the sample grid (docs/model.md §4.7); \
              nearest: sample_rate_hz = {} Hz",
             sim.sample_rate,
             op.shaft_frequency,
@@ -165,11 +165,11 @@ fn check_stiffness(pair: &PairParams, stiffness: &MeshStiffness) -> Result<(), D
     Ok(())
 }
 
-/// Simulates the six-DOF model (paper eqs. (15)–(20) corrected, spec §4.4) with friction
-/// (spec §4.3) under the mesh stiffness `stiffness`, excitation at the nominal pinion angle
-/// (spec §4.5), fixed-step RK4 at `sim.sample_rate` for `sim.revolutions` pinion revolutions,
-/// keeping the last `sim.kept_revolutions` (spec §4.7). All inputs are validated first; the
-/// sample rate must resolve the highest natural frequency at the maximum K_T (spec P14).
+/// Simulates the six-DOF model (paper eqs. (15)–(20) corrected, docs/model.md §4.4) with friction
+/// (docs/model.md §4.3) under the mesh stiffness `stiffness`, excitation at the nominal pinion angle
+/// (docs/model.md §4.5), fixed-step RK4 at `sim.sample_rate` for `sim.revolutions` pinion revolutions,
+/// keeping the last `sim.kept_revolutions` (docs/model.md §4.7). All inputs are validated first; the
+/// sample rate must resolve the highest natural frequency at the maximum K_T (docs/model.md P14).
 ///
 /// The recorded y1 and F_m depend on the (y1, y2, q) coordinates only; the kernel integrates
 /// that subsystem (module `kernel`), with the same numbers as the twelve-state model.

@@ -1,5 +1,5 @@
 //! Lumped parameters, excitation and the equations of motion (paper eqs. (15)–(20) corrected by
-//! spec §4.4; fixed speed spec §4.5).
+//! docs/model.md §4.4; fixed speed docs/model.md §4.5).
 
 use super::DynamicsError;
 use super::friction::{
@@ -49,7 +49,7 @@ pub(crate) struct Lumped {
     pub m2: f64,
     pub i1: f64,
     pub i2: f64,
-    /// Base radii from the derived geometry (spec N9).
+    /// Base radii from the derived geometry (docs/model.md N9).
     pub rb1: f64,
     pub rb2: f64,
     /// Bearing stiffness and damping K_B, C_B (both gears, both directions).
@@ -112,7 +112,7 @@ impl Lumped {
             op.input_torque > 0.0 && op.input_torque.is_finite(),
             "operating.input_torque_nm",
             format!(
-                "must be positive and finite: the pinion drives (spec §4.3) (got {} N m)",
+                "must be positive and finite: the pinion drives (docs/model.md §4.3) (got {} N m)",
                 op.input_torque
             ),
         )?;
@@ -158,7 +158,7 @@ impl Lumped {
     }
 
     /// Relative coordinate q = R_b1 θ1 − R_b2 θ2 and rigid-body coordinate p = I1 θ1/R_b1 +
-    /// I2 θ2/R_b2 (spec §4.5): p̈ does not contain the mesh force.
+    /// I2 θ2/R_b2 (docs/model.md §4.5): p̈ does not contain the mesh force.
     pub fn to_qp(&self, theta1: f64, theta2: f64) -> (f64, f64) {
         (
             self.rb1 * theta1 - self.rb2 * theta2,
@@ -175,7 +175,7 @@ impl Lumped {
         ((d * q - b * p) / det, (a * p - c * q) / det)
     }
 
-    /// Mesh force F_m = K_T δ + C_T δ̇ with δ = q − y1 + y2 (spec §4.4), production state.
+    /// Mesh force F_m = K_T δ + C_T δ̇ with δ = q − y1 + y2 (docs/model.md §4.4), production state.
     #[cfg(test)]
     pub fn mesh_force(&self, z: &State, kt: f64) -> f64 {
         let delta = z[4] - z[2] + z[3];
@@ -183,7 +183,7 @@ impl Lumped {
         kt * delta + self.ct * ddelta
     }
 
-    /// Normal load of the friction force (spec §4.3, P2): static F_N or the dynamic F_m.
+    /// Normal load of the friction force (docs/model.md §4.3, P2): static F_N or the dynamic F_m.
     #[cfg(test)]
     fn friction_load(&self, load: FrictionLoad, fm: f64) -> f64 {
         match load {
@@ -192,8 +192,8 @@ impl Lumped {
         }
     }
 
-    /// Paper eqs. (15)–(20) with the corrections of spec §4.4 (−F_m in (18), I2 in (20)), in the
-    /// coordinates (x1, x2, y1, y2, q, p) of spec §4.5: q̈ = R_b1 θ̈1 − R_b2 θ̈2 and
+    /// Paper eqs. (15)–(20) with the corrections of docs/model.md §4.4 (−F_m in (18), I2 in (20)), in the
+    /// coordinates (x1, x2, y1, y2, q, p) of docs/model.md §4.5: q̈ = R_b1 θ̈1 − R_b2 θ̈2 and
     /// p̈ = I1 θ̈1/R_b1 + I2 θ̈2/R_b2 with θ̈1, θ̈2 from (19)–(20). The twelve-state reference
     /// of the production kernel (`kernel`), which integrates the (y1, y2, q) subsystem.
     #[cfg(test)]
@@ -213,7 +213,7 @@ impl Lumped {
         [vx1, vx2, vy1, vy2, vq, vp, ax1, ax2, ay1, ay2, aq, ap]
     }
 
-    /// Initial state (spec §4.7) in production coordinates, with the excitation at t = 0.
+    /// Initial state (docs/model.md §4.7) in production coordinates, with the excitation at t = 0.
     /// `Zero`: x = y = θ = 0, ẋ = ẏ = 0, nominal speeds. `Static`: static equilibrium
     /// y1 = F_N/K_B, y2 = −F_N/K_B, δ = F_N/K_T(0) with θ2 = 0, and the friction deflections
     /// x_i = F_i(0)/K_B; nominal speeds.
@@ -237,7 +237,7 @@ impl Lumped {
     }
 }
 
-/// The excitation at one instant, a function of the nominal pinion angle only (spec §4.5, P11):
+/// The excitation at one instant, a function of the nominal pinion angle only (docs/model.md §4.5, P11):
 /// K_T and the friction forces and moments per newton of normal load.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub(crate) struct Excitation {
@@ -251,7 +251,7 @@ pub(crate) struct Excitation {
     pub m2: f64,
 }
 
-/// The excitation of one pinion revolution at every half step (spec §4.7, P9): entry j is the
+/// The excitation of one pinion revolution at every half step (docs/model.md §4.7, P9): entry j is the
 /// instant t = (j/2 + phase_offset) Δt, i.e. pinion angle φ_j = 2π (j/2 + phase_offset)/N. Sample
 /// k uses entry 2(k mod N), its RK4 mid stages 2(k mod N) + 1 and its end stage the next
 /// sample's entry, so the excitation is exactly periodic and every stage of every revolution
@@ -262,7 +262,7 @@ pub(crate) struct ExcitationTable {
 }
 
 /// The excitation of the pairs in contact: K_T (paper eq. (4)) and their friction per unit
-/// normal load (spec §4.3).
+/// normal load (docs/model.md §4.3).
 fn excitation(contacts: &[PairContact], fr: FrictionLoads) -> Excitation {
     Excitation {
         kt: contacts.iter().map(|c| c.k).sum(),
@@ -272,7 +272,7 @@ fn excitation(contacts: &[PairContact], fr: FrictionLoads) -> Excitation {
     }
 }
 
-/// Pinion angle of half step j: φ_j = 2π (j/2 + phase_offset)/N (spec §4.5, §4.7).
+/// Pinion angle of half step j: φ_j = 2π (j/2 + phase_offset)/N (docs/model.md §4.5, §4.7).
 fn half_step_angle(j: usize, samples_per_revolution: usize, phase_offset: f64) -> f64 {
     TAU * (0.5 * j as f64 + phase_offset) / samples_per_revolution as f64
 }
@@ -407,7 +407,7 @@ impl ExcitationTable {
     /// The contact kinematics (positions, sliding signs, literal moment arms) evaluated on the
     /// first mesh period only, P = 2N/Z half steps, and reused with the tooth index shifted:
     /// at φ_j with j = mP + r the pairs are those of φ_r with tooth n → n + m (mod Z), because
-    /// tooth n engages at n·2π/Z (spec §1.4). Needs 2N divisible by Z.
+    /// tooth n engages at n·2π/Z (docs/model.md §1.4). Needs 2N divisible by Z.
     #[cfg(test)]
     pub fn periodic(
         stiffness: &MeshStiffness,
@@ -520,7 +520,7 @@ impl ExcitationTable {
     }
 }
 
-/// The literal formulation of paper eqs. (15)–(20) corrected (spec §4.4), state
+/// The literal formulation of paper eqs. (15)–(20) corrected (docs/model.md §4.4), state
 /// (x1, x2, y1, y2, θ1, θ2, velocities): the test oracle of the production coordinates.
 #[cfg(test)]
 pub(crate) mod literal {

@@ -1,4 +1,4 @@
-//! Natural frequencies of the linearised model and the sampling check (spec §4.6, §4.7, P14).
+//! Natural frequencies of the linearised model and the sampling check (docs/model.md §4.6, §4.7, P14).
 
 use super::DynamicsError;
 use super::model::{Lumped, require};
@@ -9,7 +9,7 @@ use nalgebra::{Complex, SMatrix, SVD, Schur};
 use serde::Serialize;
 use std::f64::consts::TAU;
 
-/// Minimum number of samples per period of the highest natural frequency (spec P14).
+/// Minimum number of samples per period of the highest natural frequency (docs/model.md P14).
 pub const MIN_SAMPLES_PER_PERIOD: f64 = 20.0;
 
 /// |λ| below this fraction of the largest |λ| is the rigid-body rotation (a double zero
@@ -20,7 +20,7 @@ const RIGID_BODY_TOLERANCE: f64 = 1e-6;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ModeKind {
-    /// R_b1 θ1 = R_b2 θ2 rotation at zero frequency (spec §4.5).
+    /// R_b1 θ1 = R_b2 θ2 rotation at zero frequency (docs/model.md §4.5).
     RigidBody,
     /// Pinion translation perpendicular to the line of action (√(K_B/m1)).
     PinionX,
@@ -30,7 +30,7 @@ pub enum ModeKind {
     CoupledYTheta,
 }
 
-/// One mode of the linearised model (spec §4.6).
+/// One mode of the linearised model (docs/model.md §4.6).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mode {
     pub kind: ModeKind,
@@ -49,7 +49,7 @@ pub struct Mode {
 /// State matrix A = [[0, I], [−M⁻¹K, −M⁻¹C]] of paper eqs. (15)–(20) corrected, linearised at
 /// the mesh stiffness `k` (friction is external forcing), coordinates (x1, x2, y1, y2, θ1, θ2):
 /// K = diag(K_B, K_B, K_B, K_B, 0, 0) + k g gᵀ, C likewise with C_B and C_T, g = ∂δ/∂(coords) =
-/// (0, 0, −1, 1, R_b1, −R_b2) (spec §4.6).
+/// (0, 0, −1, 1, R_b1, −R_b2) (docs/model.md §4.6).
 pub(crate) fn state_matrix(m: &Lumped, k: f64) -> SMatrix<f64, 12, 12> {
     let g = [0.0, 0.0, -1.0, 1.0, m.rb1, -m.rb2];
     let mass = [m.m1, m.m2, m.m1, m.m2, m.i1, m.i2];
@@ -96,7 +96,7 @@ fn participation(m: &Lumped, k: f64, lambda: Complex<f64>) -> [f64; 6] {
     w.map(|x| x / sum)
 }
 
-/// Modes of the linearised model at mesh stiffness `k` (spec §4.6), sorted by undamped
+/// Modes of the linearised model at mesh stiffness `k` (docs/model.md §4.6), sorted by undamped
 /// frequency, the rigid-body mode first.
 pub(crate) fn modes(m: &Lumped, k: f64) -> Result<Vec<Mode>, DynamicsError> {
     let eig = eigenvalues(m, k)?;
@@ -143,7 +143,7 @@ pub(crate) fn modes(m: &Lumped, k: f64) -> Result<Vec<Mode>, DynamicsError> {
 
 /// Natural frequencies and damping ratios of the model linearised at the mesh stiffness
 /// `mesh_stiffness` (N/m, e.g. the mean K_T), from the eigen-solution of the 12×12 state matrix
-/// (spec §4.6). Base radii come from `mesh` (spec N9).
+/// (docs/model.md §4.6). Base radii come from `mesh` (docs/model.md N9).
 pub fn natural_frequencies(
     pair: &PairParams,
     op: &OperatingParams,
@@ -160,7 +160,7 @@ pub fn natural_frequencies(
 }
 
 /// Checks that the sample rate (= RK4 step rate) resolves the model at the maximum mesh
-/// stiffness `max_mesh_stiffness` (spec §4.7, P14): every eigenvalue λ must satisfy the RK4
+/// stiffness `max_mesh_stiffness` (docs/model.md §4.7, P14): every eigenvalue λ must satisfy the RK4
 /// stability condition |R(λΔt)| ≤ 1, and the highest undamped natural frequency needs at least
 /// [`MIN_SAMPLES_PER_PERIOD`] samples per period.
 pub fn check_sampling(
@@ -276,7 +276,7 @@ mod tests {
 
     #[test]
     fn coupled_ranges_match_spec_4_6() {
-        // Undamped coupled frequencies at the TVMS extremes; the spec's ranges agree with ours
+        // Undamped coupled frequencies at the TVMS extremes; the ranges of docs/model.md §4.6 agree with ours
         // to 0.08 % (13408 vs 13401 Hz), less closely than its mean column (< 0.5 Hz).
         let m = paper_model();
         let coupled = |k| -> Vec<f64> {

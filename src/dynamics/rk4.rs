@@ -1,4 +1,4 @@
-//! Fixed-step classical fourth-order Runge–Kutta ("ODE4", spec §4.7).
+//! Fixed-step classical fourth-order Runge–Kutta ("ODE4", docs/model.md §4.7).
 
 use super::kernel::Real;
 
@@ -7,7 +7,7 @@ pub(crate) const STAGE_START: usize = 0;
 pub(crate) const STAGE_MID: usize = 1;
 pub(crate) const STAGE_END: usize = 2;
 
-/// One classical RK4 step of ż = f(stage, z) with step h (spec §4.7). `stage` tells `f` at which
+/// One classical RK4 step of ż = f(stage, z) with step h (docs/model.md §4.7). `stage` tells `f` at which
 /// instant it is evaluated (in half steps from the start of the step: 0, 1, 1, 2), so a
 /// time-dependent excitation can be looked up instead of recomputed. Generic over the number
 /// type so that a batch of cases in SIMD lanes performs the scalar operations lane by lane.

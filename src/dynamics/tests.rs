@@ -35,7 +35,7 @@ pub(crate) fn paper_sim() -> SimulationParams {
     crate::experiment::paper().simulation
 }
 
-/// Smooth k_pair(s): parabolas through the healthy values of spec §2.7 (1.633e8 at A, 2.375e8
+/// Smooth k_pair(s): parabolas through the healthy values of docs/model.md §2.7 (1.633e8 at A, 2.375e8
 /// at P, 1.615e8 at B), scaled.
 pub(crate) fn healthy_like(mesh: &MeshGeometry, scale: f64) -> PairStiffnessTable {
     let (sa, sb, sp) = (mesh.s_a, mesh.s_b, mesh.s_p);
@@ -204,7 +204,7 @@ fn the_model_converges_at_fourth_order() {
 
 #[test]
 fn the_static_deflection_is_reached_from_rest_with_constant_stiffness() {
-    // Damped, frictionless, K_T constant: y1 → F_N/K_B = 3.24 µm (spec §4.4).
+    // Damped, frictionless, K_T constant: y1 → F_N/K_B = 3.24 µm (docs/model.md §4.4).
     let m = model_with(|op| op.friction_coefficient = 0.0);
     let n = 10_000;
     let table = constant_table(3.44e8, n);
@@ -302,7 +302,7 @@ fn excitation_is_evaluated_at_the_nominal_angle_with_friction_per_unit_load() {
 
 #[test]
 fn friction_decelerates_the_rigid_body_rotation() {
-    // The net friction torque M1/R_b1 + M2/R_b2 ≤ 0 drives the rigid-body mode (spec §4.5):
+    // The net friction torque M1/R_b1 + M2/R_b2 ≤ 0 drives the rigid-body mode (docs/model.md §4.5):
     // prototype pinion speed 252 → 101 rad/s over 3 revolutions (real PEM stiffness; the
     // healthy-like synthetic curve gives nearly the same load sharing, hence ±3 rad/s).
     let mesh = paper_mesh();

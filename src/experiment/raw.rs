@@ -132,7 +132,7 @@ section! {
 }
 
 section! {
-    /// `model`: the modelling choices the paper leaves open (docs/model.md, marked [U]).
+    /// `model`: the modelling choices the paper leaves open (docs/model.md, marked) (a decision).
     RawModel {
         crack_model: CrackModel,
         crack_orientation: CrackOrientation,

@@ -1,4 +1,4 @@
-//! Standard gear condition indicators from the synchronous average (spec §5.3; beyond the paper).
+//! Standard gear condition indicators from the synchronous average (docs/model.md §5.3; beyond the paper).
 //!
 //! Pipeline of one record: [`tsa`] → DFT of one averaged revolution (bin k = shaft order k) →
 //! [`OrderSignals`] (regular, CI-residual, difference) and the mesh-band Hilbert envelope
@@ -6,7 +6,7 @@
 //! severity: [`condition_indicators_series`]. The report's one-line definitions live with the
 //! `condition_trend` output (`study::outputs::condition_trend`).
 //!
-//! Naming (spec §7 P8): `residual_ci` is the condition-indicator literature's residual (TSA minus
+//! Naming (docs/model.md P8): `residual_ci` is the condition-indicator literature's residual (TSA minus
 //! the regular meshing components), not the paper's faulty-minus-healthy residual.
 //!
 //! Degenerate inputs never panic: records shorter than one revolution, not a whole number of
@@ -43,18 +43,18 @@ pub enum ConditionError {
     InvalidConfig(String),
 }
 
-/// Parameters of the order-domain decomposition and of the indicators (spec §5.3).
+/// Parameters of the order-domain decomposition and of the indicators (docs/model.md §5.3).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct ConditionConfig {
     /// Number of teeth Z of the monitored gear: the mesh is shaft order Z (pinion: 25).
     pub teeth: usize,
-    /// Samples per revolution of the monitored shaft = length of the TSA (spec §4.7: 10 000).
+    /// Samples per revolution of the monitored shaft = length of the TSA (docs/model.md §4.7: 10 000).
     pub samples_per_rev: usize,
     /// H: the regular signal keeps the mesh harmonics Z·h, h = 1…H.
     pub mesh_harmonics: usize,
-    /// The regular signal also keeps shaft orders 1…this (spec §5.3: 2).
+    /// The regular signal also keeps shaft orders 1…this (docs/model.md §5.3: 2).
     pub shaft_orders: usize,
-    /// The difference signal also removes the sidebands Z·h ± s, s = 1…this (spec §5.3: 1).
+    /// The difference signal also removes the sidebands Z·h ± s, s = 1…this (docs/model.md §5.3: 1).
     pub sidebands: usize,
     /// NB4 band: shaft orders Z − B … Z + B around the first mesh harmonic; this is B.
     pub nb4_half_band: usize,
@@ -62,7 +62,7 @@ pub struct ConditionConfig {
 
 impl ConditionConfig {
     /// Configuration with H = every mesh harmonic at or below `max_frequency_hz` (Z·h·f_s ≤ limit),
-    /// shaft orders 1, 2, one sideband and the NB4 half-band B = ⌊(Z − 1)/2⌋ (spec §5.3).
+    /// shaft orders 1, 2, one sideband and the NB4 half-band B = ⌊(Z − 1)/2⌋ (docs/model.md §5.3).
     pub fn new(
         teeth: usize,
         samples_per_rev: usize,
@@ -98,7 +98,7 @@ impl ConditionConfig {
         Ok(cfg)
     }
 
-    /// The paper's pinion (spec §4.7–4.8, §5.3): Z = 25, 10 000 samples per revolution at 40 Hz,
+    /// The paper's pinion (docs/model.md §4.7–4.8, §5.3): Z = 25, 10 000 samples per revolution at 40 Hz,
     /// mesh harmonics up to 20 kHz (H = 20), shaft orders 1–2, one sideband, NB4 band 13–37.
     pub fn paper() -> Self {
         Self::new(25, 10_000, 40.0, 20_000.0).expect("the paper's configuration is valid")
@@ -167,7 +167,7 @@ enum OrderClass {
 }
 
 /// Time-synchronous average: sample-by-sample mean of the record's whole revolutions
-/// (spec §5.3). A record shorter than one revolution or not a whole number of revolutions is an
+/// (docs/model.md §5.3). A record shorter than one revolution or not a whole number of revolutions is an
 /// error (a mismatch signals a wrong `samples_per_rev`; nothing is silently discarded).
 pub fn tsa(x: &[f64], samples_per_rev: usize) -> Result<Vec<f64>, ConditionError> {
     if samples_per_rev == 0 {
@@ -198,12 +198,12 @@ pub fn tsa(x: &[f64], samples_per_rev: usize) -> Result<Vec<f64>, ConditionError
     Ok(avg)
 }
 
-/// The three order-domain signals of one TSA revolution (spec §5.3), each N samples.
+/// The three order-domain signals of one TSA revolution (docs/model.md §5.3), each N samples.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct OrderSignals {
     /// DC + shaft orders 1…`shaft_orders` + mesh harmonics Z·h, h = 1…H (MATLAB `tsaregular`).
     pub regular: Vec<f64>,
-    /// TSA − regular: the CI literature's residual, not the paper's (spec §7 P8).
+    /// TSA − regular: the CI literature's residual, not the paper's (docs/model.md P8).
     pub residual_ci: Vec<f64>,
     /// residual_ci minus the sidebands Z·h ± 1…`sidebands` (MATLAB `tsadifference`).
     pub difference: Vec<f64>,
@@ -219,7 +219,7 @@ pub struct RecordAnalysis {
     /// NB4 envelope |b + iH[b]| of the TSA band-passed to orders Z − B … Z + B.
     pub envelope: Vec<f64>,
     /// Single-sided order amplitudes of the TSA, k = 0…N/2: A_0 = |X_0|/N, A_k = 2|X_k|/N
-    /// (A_{N/2} = |X_{N/2}|/N for even N) (spec §5.2 scaling).
+    /// (A_{N/2} = |X_{N/2}|/N for even N) (docs/model.md §5.2 scaling).
     pub amplitudes: Vec<f64>,
 }
 
@@ -282,7 +282,7 @@ fn amplitudes_from_spectrum(spec: &[Complex<f64>]) -> Vec<f64> {
 
 /// Single-sided amplitude spectrum of one revolution, bin k = shaft order k, k = 0…N/2:
 /// A_k = 2|X_k|/N (A_0 and, for even N, A_{N/2} with factor 1), so a cosine of amplitude a on
-/// order k gives A_k = a (spec §5.2 scaling).
+/// order k gives A_k = a (docs/model.md §5.2 scaling).
 pub fn order_amplitudes(tsa: &[f64]) -> Vec<f64> {
     if tsa.is_empty() {
         return Vec::new();
@@ -361,7 +361,7 @@ fn analyse_with(
     })
 }
 
-/// Order-domain decomposition and NB4 envelope of one TSA revolution (spec §5.3); the TSA must
+/// Order-domain decomposition and NB4 envelope of one TSA revolution (docs/model.md §5.3); the TSA must
 /// have `cfg.samples_per_rev` samples.
 pub fn analyse_tsa(tsa: &[f64], cfg: &ConditionConfig) -> Result<RecordAnalysis, ConditionError> {
     cfg.validate()?;
@@ -373,12 +373,12 @@ pub fn analyse_record(x: &[f64], cfg: &ConditionConfig) -> Result<RecordAnalysis
     analyse_tsa(&tsa(x, cfg.samples_per_rev)?, cfg)
 }
 
-/// Regular, CI-residual and difference signals of one TSA revolution (spec §5.3).
+/// Regular, CI-residual and difference signals of one TSA revolution (docs/model.md §5.3).
 pub fn order_signals(tsa: &[f64], cfg: &ConditionConfig) -> Result<OrderSignals, ConditionError> {
     Ok(analyse_tsa(tsa, cfg)?.signals)
 }
 
-/// Standard gear condition indicators of one record of a run (spec §5.3). Dimensionless.
+/// Standard gear condition indicators of one record of a run (docs/model.md §5.3). Dimensionless.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ConditionIndicators {
     /// FM0 = (max TSA − min TSA) / Σ_{h=1}^{H} A(Z·h) (Stewart 1977).
@@ -436,7 +436,7 @@ impl Moments {
 
 /// Indicators of every record of a run from its analyses, ordered by increasing severity; record
 /// M (1-based) uses the CI-residual and envelope variances averaged over records 1…M for NA4 and
-/// NB4, and the `healthy` record's CI-residual variance for NA4* (spec §5.3). All analyses must
+/// NB4, and the `healthy` record's CI-residual variance for NA4* (docs/model.md §5.3). All analyses must
 /// come from the same `cfg`.
 pub fn indicators_series(
     analyses: &[RecordAnalysis],
@@ -486,7 +486,7 @@ pub fn indicators_series(
         .collect()
 }
 
-/// Condition indicators of a run (spec §5.3): `records` are raw records (whole revolutions of
+/// Condition indicators of a run (docs/model.md §5.3): `records` are raw records (whole revolutions of
 /// `cfg.samples_per_rev` samples) ordered by increasing severity, `healthy` the healthy record
 /// for NA4*. Record M's NA4/NB4 use the variances averaged over records 1…M; for a single record
 /// NA4 is the kurtosis of its CI-residual. Errors if any record cannot be averaged.

@@ -1,19 +1,19 @@
-//! The paper's Table 5 time-domain indicators (spec §5.1).
+//! The paper's Table 5 time-domain indicators (docs/model.md §5.1).
 //!
 //! All indicators are computed on the signal exactly as given; [`indicators`] does **not** remove
 //! the mean. RMS and KU subtract the sample mean because Table 5 writes them with `x(n) − x̄`;
 //! Peak = ½(max − min) is shift-invariant; CF_std, SF and IF use `|x(n)|` of the given samples.
-//! The pipeline passes the zero-mean original signal (spec §4.8, pitfall P6; see
+//! The pipeline passes the zero-mean original signal (docs/model.md §4.8, pitfall P6; see
 //! [`crate::signal::noise::remove_mean`]) or the paper's residual r, whose mean is only the
 //! sample mean of the noise.
 //!
 //! Units: the signal's own (metres in this project). Every indicator is dimensionless except Peak
 //! and RMS, and Thikat, whose exponent `Peak` carries the signal's unit: with Peak in metres
-//! (≈ 1e-6) `(RMS/RMS_h)^Peak ≈ 1` (spec P7, N11). Pass SI metres to match the paper.
+//! (≈ 1e-6) `(RMS/RMS_h)^Peak ≈ 1` (docs/model.md P7, N11). Pass SI metres to match the paper.
 
 use serde::{Deserialize, Serialize};
 
-/// The paper's Table 5 indicators of one signal (spec §5.1). Every field of a value returned by
+/// The paper's Table 5 indicators of one signal (docs/model.md §5.1). Every field of a value returned by
 /// [`indicators`] is finite.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Indicators {
@@ -21,9 +21,9 @@ pub struct Indicators {
     pub peak: f64,
     /// sqrt((1/N) Σ (x − x̄)²), a standard deviation, in the signal's unit (paper Table 5).
     pub rms: f64,
-    /// Peak / RMS: the convention all six panels of the paper's Fig. 22 satisfy (spec §5.1, P5).
+    /// Peak / RMS: the convention all six panels of the paper's Fig. 22 satisfy (docs/model.md §5.1, P5).
     pub cf: f64,
-    /// max |x| / RMS: the crest factor as printed in Table 5 (spec §5.1, "CF_std").
+    /// max |x| / RMS: the crest factor as printed in Table 5 (docs/model.md §5.1, "CF_std").
     pub cf_std: f64,
     /// (1/N) Σ (x − x̄)⁴ / [(1/N) Σ (x − x̄)²]², non-excess (Gaussian = 3) (paper Table 5).
     pub ku: f64,
@@ -31,9 +31,9 @@ pub struct Indicators {
     pub sf: f64,
     /// Peak / ((1/N) Σ |x|) = CF · SF (paper Table 5).
     pub impulse_factor: f64,
-    /// ln[KU + RMS/RMS_h], natural log (spec §5.1, P7).
+    /// ln[KU + RMS/RMS_h], natural log (docs/model.md §5.1, P7).
     pub talaf: f64,
-    /// ln[KU^CF + (RMS/RMS_h)^Peak], natural log, Peak in the signal's unit (spec §5.1, P7).
+    /// ln[KU^CF + (RMS/RMS_h)^Peak], natural log, Peak in the signal's unit (docs/model.md §5.1, P7).
     pub thikat: f64,
 }
 
@@ -58,7 +58,7 @@ pub enum IndicatorError {
     NonFiniteResult(&'static str),
 }
 
-/// The paper's Table 5 indicators of `x` (spec §5.1), with `rms_healthy` = RMS_h, the RMS of the
+/// The paper's Table 5 indicators of `x` (docs/model.md §5.1), with `rms_healthy` = RMS_h, the RMS of the
 /// healthy signal of the same kind (original or residual) used by Talaf and Thikat.
 ///
 /// Computed on `x` as given, without removing its mean (see the module documentation).
@@ -80,7 +80,7 @@ pub fn indicators(x: &[f64], rms_healthy: f64) -> Result<Indicators, IndicatorEr
 }
 
 /// The indicators of a healthy (reference) signal, referenced to its own RMS: RMS/RMS_h = 1, so
-/// Talaf_h = ln(KU_h + 1) and Thikat_h = ln(KU_h^CF_h + 1) (spec §5.1).
+/// Talaf_h = ln(KU_h + 1) and Thikat_h = ln(KU_h^CF_h + 1) (docs/model.md §5.1).
 pub fn reference_indicators(x_healthy: &[f64]) -> Result<Indicators, IndicatorError> {
     let m = Moments::of(x_healthy)?;
     from_moments(&m, m.rms)
@@ -113,12 +113,12 @@ pub fn rms(x: &[f64]) -> Result<f64, IndicatorError> {
     Moments::of(x).map(|m| m.rms)
 }
 
-/// Talaf = ln[KU + RMS/RMS_h], natural log (spec §5.1, paper Table 5). Formula only, no validation.
+/// Talaf = ln[KU + RMS/RMS_h], natural log (docs/model.md §5.1, paper Table 5). Formula only, no validation.
 pub fn talaf(ku: f64, rms: f64, rms_healthy: f64) -> f64 {
     (ku + rms / rms_healthy).ln()
 }
 
-/// Thikat = ln[KU^CF + (RMS/RMS_h)^Peak], natural log, Peak in the signal's unit (spec §5.1,
+/// Thikat = ln[KU^CF + (RMS/RMS_h)^Peak], natural log, Peak in the signal's unit (docs/model.md §5.1,
 /// paper Table 5). Evaluated as ln(e^a + e^b), a = CF·ln KU, b = Peak·ln(RMS/RMS_h), by
 /// log-sum-exp (equal to the direct form to rounding, but without overflow of KU^CF).
 /// Formula only, no validation.
@@ -130,13 +130,13 @@ pub fn thikat(ku: f64, cf: f64, peak: f64, rms: f64, rms_healthy: f64) -> f64 {
 }
 
 /// Percentage change 100 (I − I_h)/I_h relative to the healthy value of the same signal type
-/// (spec §5.1; paper Figs. 23, 24, 27, 28, 31, 32). `None` when `healthy` is 0 or either value is
+/// (docs/model.md §5.1; paper Figs. 23, 24, 27, 28, 31, 32). `None` when `healthy` is 0 or either value is
 /// not finite.
 pub fn percent_change(value: f64, healthy: f64) -> Option<f64> {
     finite_ratio(value - healthy, healthy).map(|r| 100.0 * r)
 }
 
-/// Normalised value I / I_h (spec §5.1; paper Figs. 25, 26). `None` when `healthy` is 0 or
+/// Normalised value I / I_h (docs/model.md §5.1; paper Figs. 25, 26). `None` when `healthy` is 0 or
 /// either value is not finite.
 pub fn normalised(value: f64, healthy: f64) -> Option<f64> {
     finite_ratio(value, healthy)
@@ -468,8 +468,8 @@ mod tests {
 
     #[test]
     fn percent_change_and_normalised() {
-        assert_close(percent_change(34.14, 2.98).unwrap(), 1045.6, 1e-4); // spec §5.1 ≈ +1046 %
-        assert_close(normalised(34.14, 2.98).unwrap(), 11.456, 1e-4); // spec §5.1 ≈ 11.5
+        assert_close(percent_change(34.14, 2.98).unwrap(), 1045.6, 1e-4); // docs/model.md §5.1 ≈ +1046 %
+        assert_close(normalised(34.14, 2.98).unwrap(), 11.456, 1e-4); // docs/model.md §5.1 ≈ 11.5
         assert_eq!(percent_change(2.0, 2.0), Some(0.0));
         assert_close(percent_change(1.0, 4.0).unwrap(), -75.0, 1e-15);
     }
@@ -630,7 +630,7 @@ mod tests {
 
     #[test]
     fn fig22_log10_would_not_match() {
-        // The same consistency check rejects the base-10 logarithm in every panel (spec §5.1),
+        // The same consistency check rejects the base-10 logarithm in every panel (docs/model.md §5.1),
         // so the check above can fail.
         for p in &FIG22 {
             let talaf10 = |q: &[f64]| (q[0] + q[1] / q[2]).log10();

@@ -1,5 +1,5 @@
 //! Signal processing: noise and residual, the paper's Table 5 indicators, spectra, and the
-//! standard gear condition indicators (paper §5, spec §4.8, §5).
+//! standard gear condition indicators (paper §5, docs/model.md §4.8, §5).
 
 pub mod condition;
 pub mod indicators;

@@ -1,4 +1,4 @@
-//! Seeded white Gaussian noise and the residual signal (spec §4.8).
+//! Seeded white Gaussian noise and the residual signal (docs/model.md §4.8).
 //!
 //! # Random streams
 //! Every random number comes from a ChaCha20 generator (`rand_chacha::ChaCha20Rng`, 20 rounds):
@@ -20,10 +20,10 @@ use rand_chacha::ChaCha20Rng;
 use rand_chacha::rand_core::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
 
-/// Realisation index of n₁: the noise added to a case's own clean signal (spec §4.8).
+/// Realisation index of n₁: the noise added to a case's own clean signal (docs/model.md §4.8).
 pub const REALISATION_CASE: u32 = 0;
 /// Realisation index of n₂: the noise added to the healthy signal subtracted in this case's
-/// residual (spec §4.8).
+/// residual (docs/model.md §4.8).
 pub const REALISATION_HEALTHY: u32 = 1;
 
 /// Stream number of (case, realisation): `case · 2³² + realisation`.
@@ -45,7 +45,7 @@ pub enum NoiseError {
     LengthMismatch { faulty: usize, healthy: usize },
 }
 
-/// x − mean(x) (spec §4.8, pitfall P6). Empty in, empty out.
+/// x − mean(x) (docs/model.md §4.8, pitfall P6). Empty in, empty out.
 pub fn remove_mean(x: &[f64]) -> Vec<f64> {
     if x.is_empty() {
         return Vec::new();
@@ -54,7 +54,7 @@ pub fn remove_mean(x: &[f64]) -> Vec<f64> {
     x.iter().map(|v| v - mean).collect()
 }
 
-/// AC power mean((x − x̄)²) (spec §4.8); 0 for an empty signal.
+/// AC power mean((x − x̄)²) (docs/model.md §4.8); 0 for an empty signal.
 pub fn ac_power(x: &[f64]) -> f64 {
     if x.is_empty() {
         return 0.0;
@@ -65,7 +65,7 @@ pub fn ac_power(x: &[f64]) -> f64 {
 }
 
 /// Noise standard deviation for `snr_db` relative to the AC power of `x`:
-/// σ² = mean((x − x̄)²) / 10^(SNR/10) (spec §4.8; MATLAB `awgn(x, snr, 'measured')` on the
+/// σ² = mean((x − x̄)²) / 10^(SNR/10) (docs/model.md §4.8; MATLAB `awgn(x, snr, 'measured')` on the
 /// zero-mean signal). σ = 0 for an empty or constant signal.
 pub fn noise_sigma(x: &[f64], snr_db: f64) -> Result<f64, NoiseError> {
     check_finite(x, snr_db)?;
@@ -117,9 +117,9 @@ impl NoiseSource {
     }
 }
 
-/// `x` plus white Gaussian noise at `snr_db` relative to the AC power of `x` (spec §4.8; MATLAB
+/// `x` plus white Gaussian noise at `snr_db` relative to the AC power of `x` (docs/model.md §4.8; MATLAB
 /// `awgn(x, snr, 'measured')` on the zero-mean signal). The noise is drawn from `noise`, one
-/// deviate per sample in order. The mean of `x` is kept (pass the zero-mean signal, spec P6), but
+/// deviate per sample in order. The mean of `x` is kept (pass the zero-mean signal, docs/model.md P6), but
 /// does not enter the noise power. An empty signal gives an empty result; a constant one gets
 /// σ = 0 (returned unchanged, deviates still drawn).
 pub fn add_awgn(x: &[f64], snr_db: f64, noise: &mut NoiseSource) -> Result<Vec<f64>, NoiseError> {
@@ -129,7 +129,7 @@ pub fn add_awgn(x: &[f64], snr_db: f64, noise: &mut NoiseSource) -> Result<Vec<f
         .collect())
 }
 
-/// The paper's residual r = (x_faulty + n₁) − (x_healthy + n₂) (spec §4.8, paper §5.1), n₁ from
+/// The paper's residual r = (x_faulty + n₁) − (x_healthy + n₂) (docs/model.md §4.8, paper §5.1), n₁ from
 /// `n1` at `snr_db` relative to the AC power of `x_faulty`, n₂ from `n2` at `snr_db` relative to
 /// that of `x_healthy`. The two sources must be different streams (independent realisations).
 pub fn residual_paper(
@@ -145,7 +145,7 @@ pub fn residual_paper(
     Ok(faulty.iter().zip(&healthy).map(|(f, h)| f - h).collect())
 }
 
-/// The noisy signals of one case of the study (spec §4.8).
+/// The noisy signals of one case of the study (docs/model.md §4.8).
 #[derive(Debug, Clone, PartialEq)]
 pub struct NoisyCase {
     /// x_case + n₁: the noisy original signal.
@@ -164,7 +164,7 @@ pub struct NoisyCase {
     pub sigma_healthy: f64,
 }
 
-/// The healthy signal of a sweep with the σ of its noise n₂ (spec §4.8), computed once and
+/// The healthy signal of a sweep with the σ of its noise n₂ (docs/model.md §4.8), computed once and
 /// shared by every case whose residual subtracts it.
 #[derive(Debug, Clone, Copy)]
 pub struct HealthySignal<'a> {
@@ -192,7 +192,7 @@ impl<'a> HealthySignal<'a> {
     }
 }
 
-/// The seed, streams and noise levels of one case's noisy signals (spec §4.8).
+/// The seed, streams and noise levels of one case's noisy signals (docs/model.md §4.8).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NoiseInfo {
     /// The seed of both streams.
@@ -259,7 +259,7 @@ fn draw_case(
     }
 }
 
-/// Noisy original and paper residual of case `case_index` (spec §4.8): n₁ on stream
+/// Noisy original and paper residual of case `case_index` (docs/model.md §4.8): n₁ on stream
 /// `stream_id(case, 0)` added to `x_case`, n₂ on stream `stream_id(case, 1)` added to
 /// `x_healthy`, both at `snr_db` relative to their own signal's AC power. For the healthy case
 /// itself (`x_case = x_healthy`) the residual is n₁ − n₂, pure noise. `original` is bit-identical

@@ -1,4 +1,4 @@
-//! Single-sided amplitude spectra and spectral peaks (spec §5.2).
+//! Single-sided amplitude spectra and spectral peaks (docs/model.md §5.2).
 //!
 //! - DFT of the whole record, no window (the 2-revolution record is periodic, Δf = fs/N = 20 Hz).
 //!   The FFT comes from rustfft's scalar planner (`FftPlannerScalar`), planned once per length,
@@ -90,14 +90,14 @@ impl SpectrumAnalyzer {
         self.n / 2 + 1
     }
 
-    /// Frequency axis k·fs/N (Hz), k = 0 … ⌊N/2⌋ (spec §5.2).
+    /// Frequency axis k·fs/N (Hz), k = 0 … ⌊N/2⌋ (docs/model.md §5.2).
     pub fn frequencies(&self) -> Vec<f64> {
         (0..self.n_bins())
             .map(|k| bin_frequency(k, self.n, self.fs))
             .collect()
     }
 
-    /// Single-sided amplitude spectrum of `x` (spec §5.2, pitfall P4): A_k = 2|X_k|/N, DC and
+    /// Single-sided amplitude spectrum of `x` (docs/model.md §5.2, pitfall P4): A_k = 2|X_k|/N, DC and
     /// Nyquist not doubled (module documentation). Same unit as `x`.
     pub fn amplitude(&self, x: &[f64]) -> Result<Spectrum, SpectrumError> {
         let mut amplitude = Vec::new();
@@ -232,7 +232,7 @@ impl Spectrum {
         self.fs / self.n as f64
     }
 
-    /// Frequency of bin k: k·fs/N (Hz) (spec §5.2).
+    /// Frequency of bin k: k·fs/N (Hz) (docs/model.md §5.2).
     pub fn frequency(&self, k: usize) -> f64 {
         bin_frequency(k, self.n, self.fs)
     }
@@ -258,7 +258,7 @@ impl Spectrum {
     }
 
     /// The "peak of the spectrum": max A_k over the band [f_lo, f_hi], DC excluded, with its
-    /// frequency (spec §5.2; paper Figs. 40, 43, 47). Ties go to the lowest frequency. `None` for
+    /// frequency (docs/model.md §5.2; paper Figs. 40, 43, 47). Ties go to the lowest frequency. `None` for
     /// a band without bins.
     pub fn band_peak(&self, f_lo: f64, f_hi: f64) -> Option<BandPeak> {
         let mut best: Option<BandPeak> = None;
@@ -276,7 +276,7 @@ impl Spectrum {
     }
 
     /// Local maxima of A_k whose bin lies in [f_lo, f_hi] and whose prominence ≥ the threshold,
-    /// by increasing frequency (spec §5.2; paper Figs. 42, 44).
+    /// by increasing frequency (docs/model.md §5.2; paper Figs. 42, 44).
     ///
     /// Local maxima and prominences are those of `scipy.signal.find_peaks(A[1:])`, i.e. over
     /// the whole spectrum without DC (a band edge is neither a barrier nor a base), then filtered
@@ -328,7 +328,7 @@ impl Spectrum {
     /// Peaks of the shaft-order spectrum: the bins at multiples of `fundamental` only (a record
     /// of whole revolutions carries its deterministic content there; the bins in between hold
     /// noise), with the prominence rule of [`peaks`](Spectrum::peaks) applied to that sequence
-    /// and the threshold relative to its largest value in the band (spec §5.2; paper Figs. 42, 44).
+    /// and the threshold relative to its largest value in the band (docs/model.md §5.2; paper Figs. 42, 44).
     /// Empty when `fundamental` is not a whole number of bins.
     pub fn harmonic_peaks(
         &self,

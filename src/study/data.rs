@@ -20,6 +20,9 @@ use std::collections::HashMap;
 use std::f64::consts::PI;
 use std::sync::{Arc, OnceLock};
 
+/// One simulated crack state: its response and its clean signal.
+type Simulated = Result<(Response, Arc<Vec<f64>>), StudyError>;
+
 /// Angular samples per revolution used for K_T statistics and stiffness figures (0.01°).
 pub const KT_SAMPLES: usize = 36_000;
 
@@ -211,7 +214,7 @@ impl<'a> StudyData<'a> {
             first: order,
             index: case_response,
         } = DistinctStates::of(exp);
-        let batches: Vec<Vec<Result<(Response, Arc<Vec<f64>>), StudyError>>> = order
+        let batches: Vec<Vec<Simulated>> = order
             .par_chunks(dynamics::LANES)
             .map(|chunk| {
                 let cases: Vec<dynamics::Case<'_>> = chunk

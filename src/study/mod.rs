@@ -165,7 +165,7 @@ pub fn run(
     Ok((result, t))
 }
 
-/// The modelling choices the paper leaves open (docs/model.md, marked [U]), as stated in every
+/// The modelling choices the paper leaves open (decisions, docs/model.md §7), as stated in every
 /// experiment's report section.
 fn assumptions(exp: &Experiment) -> Vec<Assumption> {
     let m = &exp.model;
