@@ -123,6 +123,9 @@ pub fn case_indicators(x: &[f64], healthy: &[f64], is_reference: bool) -> Option
     }
 }
 
+/// One simulation's response (records emptied) and its clean signal.
+type Simulated = (Response, Arc<Vec<f64>>);
+
 /// All computed data of one experiment.
 pub struct StudyData<'a> {
     pub exp: &'a Experiment,
@@ -211,7 +214,7 @@ impl<'a> StudyData<'a> {
             first: order,
             index: case_response,
         } = DistinctStates::of(exp);
-        let batches: Vec<Vec<Result<(Response, Arc<Vec<f64>>), StudyError>>> = order
+        let batches: Vec<Vec<Result<Simulated, StudyError>>> = order
             .par_chunks(dynamics::LANES)
             .map(|chunk| {
                 let cases: Vec<dynamics::Case<'_>> = chunk
