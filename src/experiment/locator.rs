@@ -94,7 +94,13 @@ impl Locator {
         lo_open: bool,
     ) -> Result<(), InputError> {
         let ok = if lo_open { x > lo } else { x >= lo } && x <= hi && !x.is_nan();
-        if ok {
+        if ok && x.is_subnormal() {
+            Err(self.err(
+                field,
+                format!("{x:e} is too small to compute with (a subnormal number)"),
+                Some("give 0 or a value of normal size; check the unit in the field's name".into()),
+            ))
+        } else if ok {
             Ok(())
         } else {
             let range = format!("{}{lo}, {hi}]", if lo_open { "(" } else { "[" });
@@ -158,6 +164,17 @@ impl Locator {
                 Some("use letters, digits, '-' and '_' only".into()),
             ));
         }
+        if id.len() > MAX_ID_LEN {
+            return Err(self.err(
+                field,
+                format!(
+                    "the id `{}…` has {} characters, more than the {MAX_ID_LEN} of a file name gearcrack writes",
+                    &id[..16],
+                    id.len()
+                ),
+                Some("ids name the report's files; use a short one".into()),
+            ));
+        }
         Ok(())
     }
 }
@@ -179,3 +196,6 @@ pub fn hint_names(given: &str, valid: &[&str]) -> String {
         None => format!("valid names: {}", valid.join(", ")),
     }
 }
+
+/// The longest id of an experiment, sweep, output or claim (ids name files of the report).
+pub const MAX_ID_LEN: usize = 64;

@@ -24,7 +24,7 @@ use crate::results::{Assumption, ExperimentResult, Flag, FlagLevel, ParameterRow
 use crate::units;
 use data::StudyData;
 use plan::Plan;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 /// Wall time of each stage of a run.
@@ -56,6 +56,19 @@ pub fn load_all(paths: &[PathBuf]) -> Result<Vec<Experiment>, InputError> {
         Plan::new(e)?;
     }
     Ok(exps)
+}
+
+/// The JSON Schema of an experiment file (`gearcrack schema`, docs/experiment.schema.json).
+pub fn schema() -> serde_json::Value {
+    experiment::schema(outputs::NAMES, claims::NAMES)
+}
+
+/// What `check` does for one file's bytes, as if read from `path`: load, validate and preflight
+/// (the entry of the fuzz target, fuzz/fuzz_targets/load.rs).
+pub fn check_bytes(path: &Path, bytes: &[u8]) -> Result<Experiment, InputError> {
+    let exp = experiment::load_bytes(path, bytes)?;
+    Plan::new(&exp)?;
+    Ok(exp)
 }
 
 /// Number of claims of the experiment's scorecard (a `values` item gives one per value).

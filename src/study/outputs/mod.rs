@@ -24,7 +24,7 @@ macro_rules! registry {
         /// What a kind's analysis step produced.
         pub enum Analysed { $($ty(<$module::$ty as Kind>::Data),)* }
 
-        const NAMES: &[&str] = &[$(<$module::$ty as Kind>::NAME,)*];
+        pub(super) const NAMES: &[&str] = &[$(<$module::$ty as Kind>::NAME,)*];
 
         fn parse_kind(item: &Item, cx: &ItemCheck) -> Result<(Spec, Labels), InputError> {
             $(if item.kind == <$module::$ty as Kind>::NAME {
@@ -70,6 +70,9 @@ registry! {
     spectral_peak_trend::SpectralPeakTrend,
     condition_trend::ConditionTrend,
     noise_sensitivity::NoiseSensitivity,
+    fe_tooth_stiffness::FeToothStiffness,
+    fe_convergence::FeConvergence,
+    fe_mesh::FeMesh,
 }
 
 /// One requested output.
