@@ -10,6 +10,7 @@
 //! geometric path 2 q_v, q_v = h_t0 / cos θ.
 
 use crate::geometry::{ProfileSegment, ToothGeometry};
+use crate::numerics::bisect;
 use crate::params::{CrackModel, CrackOrientation, CrackPathParams, UncutSections};
 
 /// Why a crack cannot be modelled. Messages are meant for the user: they name the crack length
@@ -375,28 +376,6 @@ impl EffectiveSection {
         out.dedup_by(|a, b| (*a - *b).abs() <= 1e-14 * (u1 - u0).abs());
         out
     }
-}
-
-/// Root of `f` between a and b (f(a) f(b) < 0) by bisection to machine precision.
-fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    let mut fa = f(a);
-    for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if m == a || m == b {
-            break;
-        }
-        let fm = f(m);
-        if fm == 0.0 {
-            return m;
-        }
-        if (fm < 0.0) == (fa < 0.0) {
-            a = m;
-            fa = fm;
-        } else {
-            b = m;
-        }
-    }
-    0.5 * (a + b)
 }
 
 /// Crack length at which the tip of a downward crack reaches the root circle r_f (docs/model.md P12:
