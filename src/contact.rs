@@ -144,6 +144,7 @@ fn steps_with_margin(pinion_teeth: u32, contact_ratio: f64, margin: f64) -> usiz
 /// Steps per revolution for a requested angular step (rad): N = ceil(2π / step), so the step used,
 /// 2π/N, is never coarser than the one requested (a quotient within 1e-9 of an integer counts as
 /// that integer, so that 2π/1000 gives 1000). Fails unless 0 < step ≤ 2π.
+#[cfg(test)]
 pub fn steps_for_angle(step: f64) -> Result<usize, ContactError> {
     if !(step > 0.0 && step <= 2.0 * PI) {
         return Err(ContactError::NonPositiveStep {
@@ -304,16 +305,13 @@ impl MeshLayout {
     }
 
     /// Gear centre O2 = (a, 0) (m); the pinion centre O1 is the origin.
+    #[cfg(test)]
     pub fn gear_centre(&self) -> [f64; 2] {
         [self.mesh.centre_distance, 0.0]
     }
 
-    /// Unit normal n̂ of the LOA (from O1 towards F).
-    pub fn loa_normal(&self) -> [f64; 2] {
-        self.normal
-    }
-
     /// Unit direction t̂ of the LOA (from F towards I, the direction the contact travels).
+    #[cfg(test)]
     pub fn loa_direction(&self) -> [f64; 2] {
         self.direction
     }
@@ -328,17 +326,20 @@ impl MeshLayout {
     }
 
     /// Signed distance of a global point from the LOA, positive beyond it (away from O1).
+    #[cfg(test)]
     pub fn signed_distance(&self, x: [f64; 2]) -> f64 {
         x[0] * self.normal[0] + x[1] * self.normal[1] - self.mesh.pinion.base_radius
     }
 
     /// Position s of the foot of a global point on the LOA (distance from F).
+    #[cfg(test)]
     pub fn loa_position(&self, x: [f64; 2]) -> f64 {
         let f = self.loa_point(0.0);
         (x[0] - f[0]) * self.direction[0] + (x[1] - f[1]) * self.direction[1]
     }
 
     /// Polar angle of tooth n's centre line at pinion angle φ (CCW from O1O2): θ_0 + φ − n·2π/Z_p.
+    #[cfg(test)]
     pub fn tooth_angle(&self, tooth: usize, phi: f64) -> f64 {
         let (c, s) = self.tooth_rotation[tooth];
         s.atan2(c) + phi
@@ -371,15 +372,6 @@ impl MeshLayout {
         let (s, c) = phi.sin_cos();
         let rot = self.rotation(tooth, (c, s));
         Self::to_global(rot, self.mesh.pinion.involute_point(a))
-    }
-
-    /// Tooth n's loaded involute flank in the global frame, `points` points from its start to the tip.
-    pub fn flank_polyline(&self, tooth: usize, phi: f64, points: usize) -> Vec<[f64; 2]> {
-        let n = points.max(2);
-        let (a0, a1) = self.flank.range;
-        (0..n)
-            .map(|i| self.flank_point(tooth, phi, a0 + (a1 - a0) * i as f64 / (n - 1) as f64))
-            .collect()
     }
 
     /// The LOA normal in the pinion body frame for the rotation (cos φ, sin φ): R(φ)ᵀn̂.
@@ -530,6 +522,7 @@ impl MeshLayout {
     }
 
     /// Number of contact points at pinion angle φ (paper Fig. 3, Fig. 4).
+    #[cfg(test)]
     pub fn contact_count(&self, phi: f64) -> usize {
         let (s, c) = phi.sin_cos();
         self.count_rotated((c, s))
@@ -731,6 +724,7 @@ pub fn analyse_contacts(pair: &PairParams, steps: usize) -> Result<ContactAnalys
 
 /// The contact ratio of one pair from the code and from the formula, without keeping the curve
 /// (paper Fig. 5, one case). `steps` must honour the 0.2 % bound (docs/model.md N10).
+#[cfg(test)]
 pub fn contact_ratio_case(
     pair: &PairParams,
     steps: usize,

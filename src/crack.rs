@@ -428,7 +428,7 @@ mod tests {
     }
 
     #[test]
-    fn crack_tips_match_spec_3_1() {
+    fn crack_tips_match_model_3_1() {
         let p = path(25.0, CrackOrientation::Downward);
         assert!((p.tip[0] - 0.885e-3).abs() < 0.0005e-3, "{:?}", p.tip);
         assert!((p.tip[1] - 22.502e-3).abs() < 0.0005e-3, "{:?}", p.tip);

@@ -198,7 +198,7 @@ mod tests {
     }
 
     #[test]
-    fn static_load_matches_spec_4_1() {
+    fn static_load_matches_model_4_1() {
         let p = paper_pair();
         let f_n = static_normal_load(50.0, 25e-3, p.pressure_angle);
         assert!((f_n - 2128.36).abs() < 0.01, "{f_n}");

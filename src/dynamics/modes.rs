@@ -243,7 +243,7 @@ mod tests {
     use crate::params::RootAngle;
 
     #[test]
-    fn natural_frequencies_match_spec_4_6() {
+    fn natural_frequencies_match_model_4_6() {
         let mesh = MeshGeometry::new(&paper_pair(), RootAngle::Geometric).unwrap();
         let modes = natural_frequencies(&paper_pair(), &paper_op(), &mesh, 3.44e8).unwrap();
         assert_eq!(modes.len(), 6, "{modes:#?}");
@@ -275,7 +275,7 @@ mod tests {
     }
 
     #[test]
-    fn coupled_ranges_match_spec_4_6() {
+    fn coupled_ranges_match_model_4_6() {
         // Undamped coupled frequencies at the TVMS extremes; the ranges of docs/model.md §4.6 agree with ours
         // to 0.08 % (13408 vs 13401 Hz), less closely than its mean column (< 0.5 Hz).
         let m = paper_model();
