@@ -129,8 +129,7 @@ impl CrackPath {
         let length = length.max(0.0); // −0 → +0
         let theta = params.angle;
         let (sin_t, cos_t) = theta.sin_cos();
-        let rt = tooth.fillet_top_radius;
-        let start = [rt * tooth.alpha2.sin(), rt * tooth.alpha2.cos()];
+        let start = tooth.crack_start();
         let q_v = start[0] / cos_t;
         let geometric_length = 2.0 * q_v;
         let q = length.min(geometric_length);

@@ -1077,14 +1077,6 @@ impl StiffnessModel {
                 crack: None,
             });
         }
-        if !base.geometry.crack_start_on_profile {
-            return Err(StiffnessError::OutOfRange(format!(
-                "{}: no point of the root fillet lies at the polar angle α2 = {:.4}° where the crack path of docs/model.md §3.1 starts                  ({} teeth, the fillet stays closer to the centre line); this tooth can only be modelled healthy",
-                base.name,
-                base.geometry.alpha2.to_degrees(),
-                base.geometry.teeth
-            )));
-        }
         let section =
             EffectiveSection::new(&path, &base.geometry, self.key.crack_model, self.key.uncut)?;
         let table = SectionTable::build(&base, section, INTERVALS).map_err(|(t, y)| {

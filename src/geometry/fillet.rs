@@ -14,13 +14,23 @@ pub(super) struct FlankBase {
     pub(super) rho: f64,
 }
 
+/// Where the crack path of docs/model.md §3.1 starts on the fillet.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct CrackStart {
+    /// Radius r_t of S (m).
+    pub(super) radius: f64,
+    /// Polar angle of S from the tooth centre line: α2, or the nearest fillet end's.
+    pub(super) angle: f64,
+    /// True when S lies at the polar angle α2 (the paper's definition).
+    pub(super) on_profile: bool,
+}
+
 /// The fillet part of a flank and where the involute starts.
 pub(super) struct BuiltFillet {
     pub(super) fillet: Vec<ProfileSegment>,
     pub(super) involute_start: f64,
     pub(super) foot_angle: f64,
-    pub(super) crack_start_radius: f64,
-    pub(super) crack_start_on_profile: bool,
+    pub(super) crack_start: CrackStart,
     pub(super) undercut: bool,
 }
 
@@ -30,16 +40,32 @@ impl FlankBase {
         p[0].atan2(p[1])
     }
 
-    /// Radius of the point of `seg` at the polar angle α2 (the crack start), if the segment
-    /// reaches it: bisection on the polar angle between the segment's ends.
-    fn crack_start(&self, seg: &ProfileSegment) -> Option<f64> {
+    /// The crack start S on the fillet `seg` (docs/model.md §3.1): the point at the polar angle α2,
+    /// found by bisection on the polar angle between the segment's ends; when the whole fillet
+    /// lies on one side of α2 (large Z: it stays closer to the centre line), the end of the fillet
+    /// nearest to that angle, which is where the α2 point leaves the fillet as Z grows, so S moves
+    /// continuously with Z.
+    fn crack_start(&self, seg: &ProfileSegment) -> CrackStart {
         let (u0, u1) = seg.range();
         let g = |u: f64| Self::polar(seg.point(u)) - self.alpha2;
-        if g(u0) * g(u1) > 0.0 {
-            return None;
+        let (g0, g1) = (g(u0), g(u1));
+        let (u, on_profile) = if g0 * g1 <= 0.0 {
+            (crate::numerics::bisect(g, u0, u1), true)
+        } else if g0.abs() <= g1.abs() {
+            (u0, false)
+        } else {
+            (u1, false)
+        };
+        let p = seg.point(u);
+        CrackStart {
+            radius: p[0].hypot(p[1]),
+            angle: if on_profile {
+                self.alpha2
+            } else {
+                Self::polar(p)
+            },
+            on_profile,
         }
-        let p = seg.point(crate::numerics::bisect(g, u0, u1));
-        Some(p[0].hypot(p[1]))
     }
 
     /// The circular fillet of radius ρ_f tangent to the root circle (docs/model.md §1.2): tangent
@@ -71,8 +97,11 @@ impl FlankBase {
                 ],
                 involute_start: -a2,
                 foot_angle: phi_c,
-                crack_start_radius: radial_top,
-                crack_start_on_profile: true,
+                crack_start: CrackStart {
+                    radius: radial_top,
+                    angle: a2,
+                    on_profile: true,
+                },
                 undercut: false,
             });
         }
@@ -90,10 +119,8 @@ impl FlankBase {
             psi_start: -FRAC_PI_2 - phi_c,
             psi_end: a_t - PI,
         };
-        let start = self.crack_start(&fillet);
         Ok(BuiltFillet {
-            crack_start_radius: start.unwrap_or(p[0].hypot(p[1])),
-            crack_start_on_profile: start.is_some(),
+            crack_start: self.crack_start(&fillet),
             fillet: vec![fillet],
             involute_start: a_t,
             foot_angle: phi_c,
@@ -178,11 +205,8 @@ impl FlankBase {
             (b, involute_param(radius(b)))
         };
         let fillet = seg(b_end);
-        let start = self.crack_start(&fillet);
-        let top = fillet.point(b_end);
         Ok(BuiltFillet {
-            crack_start_radius: start.unwrap_or(top[0].hypot(top[1])),
-            crack_start_on_profile: start.is_some(),
+            crack_start: self.crack_start(&fillet),
             fillet: vec![fillet],
             involute_start,
             foot_angle: u_c / rp,

@@ -37,10 +37,13 @@ pub struct ToothGeometry {
     /// Radius r_t of the crack start S = r_t (sin α2, cos α2) (docs/model.md §3.1): where the
     /// fillet meets the polar angle α2 of the involute's base point; with a radial flank, the top
     /// of the fillet (its tangency with the radial line). When the fillet never reaches that
-    /// angle, the top of the fillet (see `crack_start_on_profile`).
+    /// angle (large Z), the end of the fillet nearest to it, its foot on the root circle.
     pub fillet_top_radius: f64,
+    /// Polar angle β of the crack start from the centre line: α2, or the foot's when the fillet
+    /// does not reach α2 (docs/model.md §3.1).
+    pub crack_start_angle: f64,
     /// False when no point of the fillet lies at the polar angle α2, so the crack start of
-    /// docs/model.md §3.1 is not on the tooth (cracked teeth of this gear are refused).
+    /// docs/model.md §3.1 is extended to the nearest fillet end (`crack_start_angle` < α2).
     pub crack_start_on_profile: bool,
     /// Polar angle of the fillet foot on the root circle (the circular fillet's centre angle
     /// φ_c = α2 + asin(ρ_f/(r_f+ρ_f)) with a radial flank); the geometric θ_f.
@@ -131,8 +134,9 @@ impl ToothGeometry {
             alpha2,
             root_fillet: pair.root_fillet,
             fillet_radius: rho,
-            fillet_top_radius: built.crack_start_radius,
-            crack_start_on_profile: built.crack_start_on_profile,
+            fillet_top_radius: built.crack_start.radius,
+            crack_start_angle: built.crack_start.angle,
+            crack_start_on_profile: built.crack_start.on_profile,
             fillet_centre_angle: built.foot_angle,
             root_half_angle,
             bore_radius,
@@ -165,9 +169,17 @@ impl ToothGeometry {
         }
     }
 
-    /// Half-thickness at the crack start h_t0 = r_t sin α2 (docs/model.md §0.2).
+    /// Half-thickness at the crack start h_t0 = r_t sin α2 (docs/model.md §0.2), with the polar
+    /// angle of S in place of α2 when the fillet does not reach α2 (docs/model.md §3.1).
     pub fn fillet_top_half_thickness(&self) -> f64 {
-        self.fillet_top_radius * self.alpha2.sin()
+        self.fillet_top_radius * self.crack_start_angle.sin()
+    }
+
+    /// The crack start S = r_t (sin β, cos β) in the tooth frame, β = α2 or the nearest fillet
+    /// end's polar angle (docs/model.md §3.1).
+    pub fn crack_start(&self) -> [f64; 2] {
+        let (s, c) = self.crack_start_angle.sin_cos();
+        [self.fillet_top_radius * s, self.fillet_top_radius * c]
     }
 
     /// The loaded flank from the root circle to the tip (docs/model.md §1.2): the fillet (one or
