@@ -2065,7 +2065,7 @@ mod tests {
     }
 
     #[test]
-    fn cracks_follow_the_profile_or_are_refused() {
+    fn cracks_start_on_the_fillet_for_any_tooth_count() {
         // Z = 35: the fillet meets the involute; the crack starts on the fillet at polar angle α2
         let m = model_of(&pair_of(35, 40));
         let g = &m.mesh().pinion;
@@ -2075,17 +2075,21 @@ mod tests {
         let healthy = m.pair_stiffness(0.0, m.mesh().s_p).unwrap();
         let cracked = m.pair_stiffness(q(20.0), m.mesh().s_p).unwrap();
         assert!(cracked < healthy);
-        // Z = 200: the fillet never reaches α2, so the paper's crack path has no start on it
+        // Z = 200: the fillet never reaches α2; the crack starts at the fillet's foot on the root
+        // circle, the end nearest to α2 (docs/model.md §1.2)
         let mut p = pair_of(200, 200);
         p.pinion.backup_ratio = 1.0;
         p.gear.backup_ratio = 1.0;
         let m = model_of(&p);
-        assert!(m.pair_stiffness(0.0, m.mesh().s_p).is_ok());
-        let e = m
-            .pair_stiffness(q(10.0), m.mesh().s_p)
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("can only be modelled healthy"), "{e}");
+        let g = &m.mesh().pinion;
+        assert!(!g.crack_start_on_profile);
+        let path = m.crack_path(q(10.0)).unwrap();
+        let start_r = path.start[0].hypot(path.start[1]);
+        assert!((start_r - g.root_radius).abs() < 1e-9 * g.root_radius);
+        assert!((path.start[0].atan2(path.start[1]) - g.fillet_centre_angle).abs() < 1e-9);
+        let healthy = m.pair_stiffness(0.0, m.mesh().s_p).unwrap();
+        let cracked = m.pair_stiffness(q(10.0), m.mesh().s_p).unwrap();
+        assert!(cracked < healthy);
     }
 
     #[test]
