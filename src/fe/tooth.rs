@@ -18,7 +18,7 @@ use super::element::Material;
 use super::mesh::{self, Domain, Mesh, RefineOptions, graded_polyline, polyline_distance};
 use super::solve::{Factorised, add_edge_loads};
 use crate::crack::CrackPath;
-use crate::geometry::ToothGeometry;
+use crate::geometry::{ToothGeometry, ToothOutline};
 use crate::params::{CrackPathParams, PairParams};
 use crate::stiffness::StiffnessModel;
 use std::f64::consts::TAU;
@@ -289,17 +289,17 @@ struct LoadedBoundary {
     cum: Vec<f64>,
     /// Arc length of each load point on `line`.
     centres: Vec<f64>,
+    /// Distance (m) within which a node lies on `line` or at a load point.
+    tol: f64,
 }
 
-/// Builds the gear domain: the outer loop of all teeth, the bore, the crack slit.
-fn gear_domain(
-    tooth: &ToothGeometry,
+/// The loaded tooth's fine boundary from its left fillet foot to its right one, with vertices at
+/// the load points and the patch ends (± b); returns it, its hard points (run junctions, patch
+/// points) and the crack mouth (the top of the right fillet).
+fn loaded_tooth_line(
+    fine: &ToothOutline,
     positions: &[LoadPosition],
-    crack: Option<&CrackPath>,
-    settings: &MeshSettings,
-) -> Result<(Domain, LoadedBoundary), FeError> {
-    let fine = tooth.outline(FINE_OUTLINE)?;
-    let coarse = tooth.outline(COARSE_OUTLINE)?;
+) -> (Vec<[f64; 2]>, Vec<usize>, [f64; 2]) {
     let runs = &fine.runs;
     // Tooth 0 from the left foot to the right foot (runs 0..=6), run junctions as hard points.
     let t0_end = runs[6].last;
@@ -344,6 +344,61 @@ fn gear_domain(
     }
     hard.sort_unstable();
     hard.dedup();
+    (t0, hard, mouth)
+}
+
+/// The outer loop of the gear: the loaded tooth's boundary `t0`, then each root gap and every
+/// other tooth (coarse outline, rotated), back to tooth 0's left foot.
+fn outer_loop(
+    tooth: &ToothGeometry,
+    coarse: &ToothOutline,
+    t0: &[[f64; 2]],
+    field: &SizeField<'_>,
+    settings: &MeshSettings,
+) -> Vec<[f64; 2]> {
+    let gamma = TAU / tooth.teeth as f64;
+    let gap = |k: usize| -> Vec<[f64; 2]> {
+        let (a0, a1) = (tooth.fillet_centre_angle, gamma - tooth.fillet_centre_angle);
+        let raw: Vec<[f64; 2]> = (0..=16)
+            .map(|i| {
+                let b = a0 + (a1 - a0) * i as f64 / 16.0 + k as f64 * gamma;
+                [tooth.root_radius * b.sin(), tooth.root_radius * b.cos()]
+            })
+            .collect();
+        graded_polyline(&raw, |p| field.at(p).min(settings.other_teeth))
+    };
+    let mut outer: Vec<[f64; 2]> = t0.to_vec();
+    for k in 0..tooth.teeth as usize {
+        let g = gap(k);
+        outer.extend_from_slice(&g[1..]);
+        if k + 1 == tooth.teeth as usize {
+            outer.pop(); // back at tooth 0's left foot
+            break;
+        }
+        let rot = (k + 1) as f64 * gamma;
+        for run in &coarse.runs[..7] {
+            let pts: Vec<[f64; 2]> = coarse
+                .run_points(run)
+                .iter()
+                .map(|&p| rotate(p, rot))
+                .collect();
+            let piece = graded_polyline(&pts, |p| field.at(p).min(settings.other_teeth));
+            outer.extend_from_slice(&piece[1..]);
+        }
+    }
+    outer
+}
+
+/// Builds the gear domain: the outer loop of all teeth, the bore, the crack slit.
+fn gear_domain(
+    tooth: &ToothGeometry,
+    positions: &[LoadPosition],
+    crack: Option<&CrackPath>,
+    settings: &MeshSettings,
+) -> Result<(Domain, LoadedBoundary), FeError> {
+    let fine = tooth.outline(FINE_OUTLINE)?;
+    let coarse = tooth.outline(COARSE_OUTLINE)?;
+    let (t0, hard, mouth) = loaded_tooth_line(&fine, positions);
     // Size field.
     let crack_line: Option<Vec<[f64; 2]>> = crack.filter(|c| !c.is_healthy()).map(|c| {
         let mut pts = c.points();
@@ -368,36 +423,7 @@ fn gear_domain(
         let piece = graded_polyline(&t0[w[0]..=w[1]], |p| field.at(p));
         t0_final.extend_from_slice(&piece[1..]);
     }
-    let gamma = TAU / tooth.teeth as f64;
-    let gap = |k: usize| -> Vec<[f64; 2]> {
-        let (a0, a1) = (tooth.fillet_centre_angle, gamma - tooth.fillet_centre_angle);
-        let raw: Vec<[f64; 2]> = (0..=16)
-            .map(|i| {
-                let b = a0 + (a1 - a0) * i as f64 / 16.0 + k as f64 * gamma;
-                [tooth.root_radius * b.sin(), tooth.root_radius * b.cos()]
-            })
-            .collect();
-        graded_polyline(&raw, |p| field.at(p).min(settings.other_teeth))
-    };
-    let mut outer: Vec<[f64; 2]> = t0_final.clone();
-    for k in 0..tooth.teeth as usize {
-        let g = gap(k);
-        outer.extend_from_slice(&g[1..]);
-        if k + 1 == tooth.teeth as usize {
-            outer.pop(); // back at tooth 0's left foot
-            break;
-        }
-        let rot = (k + 1) as f64 * gamma;
-        for run in &coarse.runs[..7] {
-            let pts: Vec<[f64; 2]> = coarse
-                .run_points(run)
-                .iter()
-                .map(|&p| rotate(p, rot))
-                .collect();
-            let piece = graded_polyline(&pts, |p| field.at(p).min(settings.other_teeth));
-            outer.extend_from_slice(&piece[1..]);
-        }
-    }
+    let outer = outer_loop(tooth, &coarse, &t0_final, &field, settings);
     // Bore.
     let n_bore = ((TAU * tooth.bore_radius / settings.body).ceil() as usize).max(32);
     let bore: Vec<[f64; 2]> = (0..n_bore)
@@ -424,8 +450,93 @@ fn gear_domain(
             line: t0_final,
             cum,
             centres,
+            tol: 1e-9 * tooth.tip_radius,
         },
     ))
+}
+
+/// The fixed degrees of freedom: every node of a boundary edge on the bore circle (the paper's
+/// "fixed on the shaft"). The refinement may split bore edges: a node is on the bore when it is
+/// on the bore polygon.
+fn fixed_bore(
+    mesh: &Mesh,
+    edges: &[[usize; 3]],
+    bore_loop: &[[f64; 2]],
+    bore_radius: f64,
+) -> Vec<bool> {
+    let bore: Vec<[f64; 2]> = bore_loop.iter().chain(bore_loop.first()).copied().collect();
+    let on_bore = |n: usize| polyline_distance(mesh.nodes[n], &bore).0 < 1e-9 * bore_radius;
+    let mut fixed = vec![false; mesh.dofs()];
+    for e in edges.iter().filter(|e| on_bore(e[0]) && on_bore(e[1])) {
+        for &n in e {
+            fixed[2 * n] = true;
+            fixed[2 * n + 1] = true;
+        }
+    }
+    fixed
+}
+
+/// The load vector of one position: a semi-elliptic pressure p(s) = p0 sqrt(1 − ((s − s_c)/b)²),
+/// p0 = 2F/(π b L), along the boundary arc length s of the loaded tooth, acting in the force
+/// direction (docs/model.md §3.5), normalised to carry exactly F.
+fn pressure_load(
+    mesh: &Mesh,
+    edges: &[[usize; 3]],
+    boundary: &LoadedBoundary,
+    i: usize,
+    lp: &LoadPosition,
+    contact: &Contact,
+    material: &Material,
+) -> Result<Vec<f64>, FeError> {
+    let (sc, b, tol) = (boundary.centres[i], lp.half_width, boundary.tol);
+    let near = |p: [f64; 2]| dist(p, lp.point) <= 2.0 * b + tol;
+    let patch: Vec<[usize; 3]> = edges
+        .iter()
+        .filter(|e| near(mesh.nodes[e[0]]) && near(mesh.nodes[e[1]]))
+        .filter(|e| {
+            e.iter()
+                .all(|&n| polyline_distance(mesh.nodes[n], &boundary.line).0 <= tol)
+        })
+        .copied()
+        .collect();
+    let s_of: Vec<[f64; 2]> = patch
+        .iter()
+        .map(|e| {
+            [
+                project(&boundary.line, &boundary.cum, mesh.nodes[e[0]]) - sc,
+                project(&boundary.line, &boundary.cum, mesh.nodes[e[1]]) - sc,
+            ]
+        })
+        .collect();
+    let p0 = 2.0 * contact.force / (std::f64::consts::PI * b * material.thickness);
+    let mut f = vec![0.0; mesh.dofs()];
+    add_edge_loads(
+        mesh,
+        &patch,
+        material.thickness,
+        12,
+        &mut f,
+        |k, _, frac, _| {
+            let s = s_of[k][0] + frac * (s_of[k][1] - s_of[k][0]);
+            let q = 1.0 - (s / b).powi(2);
+            let p = if q > 0.0 { p0 * q.sqrt() } else { 0.0 };
+            [p * lp.direction[0], p * lp.direction[1]]
+        },
+    );
+    // Normalise away the quadrature error of the square-root ends: the total is F.
+    let total: f64 = f
+        .chunks(2)
+        .map(|c| c[0] * lp.direction[0] + c[1] * lp.direction[1])
+        .sum();
+    // (12-point Gauss on edges no longer than b/2 is good to ~1e-4; 1 % means a lost edge.)
+    if (total - contact.force).abs() >= 0.01 * contact.force || total.is_nan() {
+        return Err(FeError::Mesh(format!(
+            "the load patch at AR = {:.3} carries {total} N of {} N",
+            lp.ar, contact.force
+        )));
+    }
+    f.iter_mut().for_each(|v| *v *= contact.force / total);
+    Ok(f)
 }
 
 /// Solves the paper's problem for one crack state: one mesh, one factorisation, all positions
@@ -458,77 +569,15 @@ pub fn tooth_stiffness(
         },
     )?;
     let edges = mesh.boundary_edges();
-    // The bore: boundary edges with both corners on the bore circle, all three nodes fixed.
-    // (The refinement may split bore edges: a node is on the bore when it is on its polygon.)
-    let bore: Vec<[f64; 2]> = domain.loops[1]
-        .iter()
-        .chain(domain.loops[1].first())
-        .copied()
-        .collect();
-    let on_bore = |n: usize| polyline_distance(mesh.nodes[n], &bore).0 < 1e-9 * tooth.bore_radius;
-    let mut fixed = vec![false; mesh.dofs()];
-    for e in edges.iter().filter(|e| on_bore(e[0]) && on_bore(e[1])) {
-        for &n in e {
-            fixed[2 * n] = true;
-            fixed[2 * n + 1] = true;
-        }
-    }
+    let fixed = fixed_bore(&mesh, &edges, &domain.loops[1], tooth.bore_radius);
     let fact = Factorised::new(&mesh, material, &fixed)?;
-    // Loads: a semi-elliptic pressure p(s) = p0 sqrt(1 − ((s − s_c)/b)²), p0 = 2F/(π b L),
-    // along the boundary arc length s of the loaded tooth, acting in the force direction.
-    let tol = 1e-9 * tooth.tip_radius;
+    let tol = boundary.tol;
     let mut rhs = Vec::with_capacity(loads.len());
     let mut load_nodes = Vec::with_capacity(loads.len());
     for (i, lp) in loads.iter().enumerate() {
-        let (sc, b) = (boundary.centres[i], lp.half_width);
-        let near = |p: [f64; 2]| dist(p, lp.point) <= 2.0 * b + tol;
-        let patch: Vec<[usize; 3]> = edges
-            .iter()
-            .filter(|e| near(mesh.nodes[e[0]]) && near(mesh.nodes[e[1]]))
-            .filter(|e| {
-                e.iter()
-                    .all(|&n| polyline_distance(mesh.nodes[n], &boundary.line).0 <= tol)
-            })
-            .copied()
-            .collect();
-        let s_of: Vec<[f64; 2]> = patch
-            .iter()
-            .map(|e| {
-                [
-                    project(&boundary.line, &boundary.cum, mesh.nodes[e[0]]) - sc,
-                    project(&boundary.line, &boundary.cum, mesh.nodes[e[1]]) - sc,
-                ]
-            })
-            .collect();
-        let p0 = 2.0 * contact.force / (std::f64::consts::PI * b * material.thickness);
-        let mut f = vec![0.0; mesh.dofs()];
-        add_edge_loads(
-            &mesh,
-            &patch,
-            material.thickness,
-            12,
-            &mut f,
-            |k, _, frac, _| {
-                let s = s_of[k][0] + frac * (s_of[k][1] - s_of[k][0]);
-                let q = 1.0 - (s / b).powi(2);
-                let p = if q > 0.0 { p0 * q.sqrt() } else { 0.0 };
-                [p * lp.direction[0], p * lp.direction[1]]
-            },
-        );
-        // Normalise away the quadrature error of the square-root ends: the total is F.
-        let total: f64 = f
-            .chunks(2)
-            .map(|c| c[0] * lp.direction[0] + c[1] * lp.direction[1])
-            .sum();
-        // (12-point Gauss on edges no longer than b/2 is good to ~1e-4; 1 % means a lost edge.)
-        if (total - contact.force).abs() >= 0.01 * contact.force || total.is_nan() {
-            return Err(FeError::Mesh(format!(
-                "the load patch at AR = {:.3} carries {total} N of {} N",
-                lp.ar, contact.force
-            )));
-        }
-        f.iter_mut().for_each(|v| *v *= contact.force / total);
-        rhs.push(f);
+        rhs.push(pressure_load(
+            &mesh, &edges, &boundary, i, lp, contact, material,
+        )?);
         let node = (0..mesh.corners)
             .find(|&n| dist(mesh.nodes[n], lp.point) <= tol)
             .ok_or_else(|| {

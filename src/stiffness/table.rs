@@ -1,0 +1,93 @@
+//! The tabulated pair stiffness and the mesh-stiffness assembly: the interface the dynamics
+//! consumes (paper eq. (4), docs/model.md §2.5).
+
+use crate::geometry::MeshGeometry;
+use std::sync::Arc;
+
+/// k_pair(s) of one tooth pair, tabulated on a uniform grid over the contact segment [s_A, s_B]
+/// and linearly interpolated (docs/model.md §2.5).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PairStiffnessTable {
+    /// First grid position s_A (m).
+    pub s_start: f64,
+    /// Last grid position s_B (m).
+    pub s_end: f64,
+    /// k_pair at the grid points (N/m), at least two.
+    pub values: Vec<f64>,
+}
+
+impl PairStiffnessTable {
+    /// Tabulates `k(s)` at `points` equally spaced positions over [s_start, s_end].
+    pub fn tabulate(s_start: f64, s_end: f64, points: usize, k: impl Fn(f64) -> f64) -> Self {
+        let n = points.max(2);
+        let values = (0..n)
+            .map(|i| k(s_start + (s_end - s_start) * i as f64 / (n - 1) as f64))
+            .collect();
+        Self {
+            s_start,
+            s_end,
+            values,
+        }
+    }
+
+    /// Linear interpolation at s, clamped to the table's range.
+    pub fn at(&self, s: f64) -> f64 {
+        let n = self.values.len();
+        let t = ((s - self.s_start) / (self.s_end - self.s_start) * (n - 1) as f64)
+            .clamp(0.0, (n - 1) as f64);
+        let i = (t.floor() as usize).min(n - 2);
+        let f = t - i as f64;
+        self.values[i] * (1.0 - f) + self.values[i + 1] * f
+    }
+
+    /// Smallest tabulated value.
+    pub fn min(&self) -> f64 {
+        self.values.iter().copied().fold(f64::INFINITY, f64::min)
+    }
+}
+
+/// One pair in contact at some pinion angle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PairContact {
+    /// Pinion tooth index n (tooth number − 1).
+    pub tooth: usize,
+    /// Contact position s on the line of action (m from F).
+    pub s: f64,
+    /// Pair stiffness k_pair(s) of that tooth (N/m).
+    pub k: f64,
+}
+
+/// The mesh stiffness of a pinion whose teeth each carry their own pair-stiffness curve
+/// (paper eq. (4), docs/model.md §2.5).
+#[derive(Debug, Clone)]
+pub struct MeshStiffness {
+    pub mesh: MeshGeometry,
+    /// k_pair curve of each pinion tooth; teeth in the same crack state share one table.
+    pub pairs: Vec<Arc<PairStiffnessTable>>,
+}
+
+impl MeshStiffness {
+    /// The pairs in contact at pinion angle φ (rad), with their stiffnesses (at most two).
+    pub fn contacts(&self, phi: f64) -> ([PairContact; 2], usize) {
+        let c = self.mesh.contacts(phi);
+        let mut out = [PairContact {
+            tooth: 0,
+            s: 0.0,
+            k: 0.0,
+        }; 2];
+        for (slot, &(tooth, s)) in out.iter_mut().zip(c.as_slice()) {
+            *slot = PairContact {
+                tooth,
+                s,
+                k: self.pairs[tooth].at(s),
+            };
+        }
+        (out, c.len())
+    }
+
+    /// Total mesh stiffness K_T(φ) = Σ k_pair(s_n) over the pairs in contact (paper eq. (4)).
+    pub fn total(&self, phi: f64) -> f64 {
+        let (c, n) = self.contacts(phi);
+        c[..n].iter().map(|p| p.k).sum()
+    }
+}
