@@ -1,24 +1,27 @@
-//! The analysis stage of one experiment: mesh stiffness of every case, the simulated signals,
-//! noise, residuals, indicators and spectra, and the contact analyses. Outputs and claims only
-//! read from here.
+//! The analysis stage of one experiment: mesh stiffness, the simulated signals, noise,
+//! residuals, indicators and spectra, and the contact analyses. Cases are streamed: each is
+//! reduced to a [`CaseSummary`] as soon as it is simulated, and only the cases a figure draws
+//! keep their signals ([`Needs::kept`]), so that memory does not grow with the number of cases
+//! beyond the summaries. Outputs and claims only read from here.
 
 use super::error::StudyError;
 use super::metric::{Metric, MetricSource, ScalarMetric, SignalKind};
 use super::needs::Needs;
 use crate::contact::{self, ContactAnalysis, Fig5Cases, Fig5Study};
-use crate::dynamics::{self, Response};
+use crate::dynamics;
 use crate::experiment::Experiment;
 use crate::params::CrackState;
 use crate::signal::indicators::{self, Indicators};
 use crate::signal::noise::{self, NoisyCase};
-use crate::signal::spectrum::{
-    FftBuffers, MinProminence, SpectralPeak, Spectrum, SpectrumAnalyzer,
-};
+use crate::signal::spectrum::{FftBuffers, MinProminence, Spectrum, SpectrumAnalyzer};
 use crate::stiffness::{MeshStiffness, PairTableCache, StiffnessModel};
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::f64::consts::PI;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, OnceLock};
+use std::time::{Duration, Instant};
 
 /// Angular samples per revolution used for K_T statistics and stiffness figures (0.01°).
 pub const KT_SAMPLES: usize = 36_000;
@@ -65,24 +68,55 @@ impl StiffnessCase {
     }
 }
 
-/// Everything derived from one case's signal.
-#[derive(Debug, Clone)]
-pub struct SignalCase {
-    /// The clean analysed signal y1 − mean(y1) (m).
-    pub clean: Arc<Vec<f64>>,
+/// What the outputs and claims read of one signal (original or residual) of a case.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SignalSummary {
+    /// Table 5 indicators; None when undefined (e.g. a noiseless healthy residual is zero).
+    pub indicators: Option<Indicators>,
+    /// (amplitude, frequency) of the spectrum's largest bin in the analysis band; None when no
+    /// output or claim asks for spectra, or the band has no bins.
+    pub band_peak: Option<(f64, f64)>,
+    /// Shaft-order peaks counted in each band of [`Needs::peak_bands`], in that order.
+    pub peak_counts: Vec<usize>,
+}
+
+/// One case reduced to what the outputs and claims read: the simulation's scalars, the clean
+/// signal's level and, per signal, indicators and spectral peaks. Plain data (it is what shards
+/// and the cache store).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CaseSummary {
+    /// Smallest and largest mesh force of the kept record (N).
+    pub mesh_force_min: f64,
+    pub mesh_force_max: f64,
+    /// F_m < 0 somewhere (docs/model.md P13).
+    pub contact_loss: bool,
     /// RMS of the clean signal (m).
     pub clean_rms: f64,
     /// Half the peak-to-peak range of the clean signal (m).
     pub clean_half_range: f64,
-    /// Index into `StudyData::responses` of the simulation this case used.
-    pub response: usize,
+    pub original: SignalSummary,
+    pub residual: SignalSummary,
+}
+
+impl CaseSummary {
+    pub fn signal(&self, s: SignalKind) -> &SignalSummary {
+        match s {
+            SignalKind::Original => &self.original,
+            SignalKind::Residual => &self.residual,
+        }
+    }
+}
+
+/// The full signals of a case a figure draws ([`Needs::kept`]).
+#[derive(Debug, Clone)]
+pub struct SignalCase {
+    /// The clean analysed signal y1 − mean(y1) (m).
+    pub clean: Arc<Vec<f64>>,
     /// The noisy original and the paper's residual, with the seed and streams used.
     pub noisy: NoisyCase,
-    /// Table 5 indicators; None when undefined (e.g. a noiseless healthy residual is zero).
-    pub original: Option<Indicators>,
-    pub residual: Option<Indicators>,
-    pub spectrum_original: Spectrum,
-    pub spectrum_residual: Spectrum,
+    /// Spectra of both signals, where the output asks for them.
+    pub spectrum_original: Option<Spectrum>,
+    pub spectrum_residual: Option<Spectrum>,
 }
 
 impl SignalCase {
@@ -93,18 +127,12 @@ impl SignalCase {
         }
     }
 
-    pub fn indicators(&self, s: SignalKind) -> Option<&Indicators> {
+    pub fn spectrum(&self, s: SignalKind) -> Result<&Spectrum, StudyError> {
         match s {
-            SignalKind::Original => self.original.as_ref(),
-            SignalKind::Residual => self.residual.as_ref(),
+            SignalKind::Original => self.spectrum_original.as_ref(),
+            SignalKind::Residual => self.spectrum_residual.as_ref(),
         }
-    }
-
-    pub fn spectrum(&self, s: SignalKind) -> &Spectrum {
-        match s {
-            SignalKind::Original => &self.spectrum_original,
-            SignalKind::Residual => &self.spectrum_residual,
-        }
+        .ok_or_else(|| StudyError::Internal("spectrum of a case not kept".into()))
     }
 }
 
@@ -123,26 +151,91 @@ pub fn case_indicators(x: &[f64], healthy: &[f64], is_reference: bool) -> Option
     }
 }
 
-/// One simulation's response (records emptied) and its clean signal.
-type Simulated = (Response, Arc<Vec<f64>>);
+/// Which distinct crack states a run computes: state `i` belongs to shard `i mod count`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    pub index: usize,
+    pub count: usize,
+}
+
+impl Shard {
+    /// The whole experiment.
+    pub const ALL: Shard = Shard { index: 0, count: 1 };
+
+    pub fn owns(&self, state: usize) -> bool {
+        state % self.count == self.index
+    }
+}
+
+/// CPU time (summed over threads) of the simulations and of the signal stage.
+#[derive(Debug, Default)]
+pub struct StageCpu {
+    dynamics: AtomicU64,
+    signals: AtomicU64,
+}
+
+impl StageCpu {
+    fn add(counter: &AtomicU64, since: Instant) {
+        counter.fetch_add(since.elapsed().as_nanos() as u64, Ordering::Relaxed);
+    }
+    pub fn dynamics(&self) -> Duration {
+        Duration::from_nanos(self.dynamics.load(Ordering::Relaxed))
+    }
+    pub fn signals(&self) -> Duration {
+        Duration::from_nanos(self.signals.load(Ordering::Relaxed))
+    }
+}
+
+/// One simulated crack state: its response's scalars and its clean signal.
+struct Simulated {
+    mesh_force_min: f64,
+    mesh_force_max: f64,
+    contact_loss: bool,
+    clean: Arc<Vec<f64>>,
+}
+
+/// The noise reference of a sweep: its healthy clean signal with σ of n₂, and the RMS of the
+/// healthy case's own noisy signals (the indicators of every case are taken against them).
+struct SweepRef<'c> {
+    healthy: noise::HealthySignal<'c>,
+    rms_original: Option<f64>,
+    rms_residual: Option<f64>,
+}
+
+/// Per-thread working memory of the signal stage.
+#[derive(Default)]
+struct Buffers {
+    original: Vec<f64>,
+    residual: Vec<f64>,
+    fft: FftBuffers,
+    amplitude: Vec<f64>,
+}
+
+/// What the analysis of one case produced.
+struct CaseOut {
+    sweep: usize,
+    case: usize,
+    summary: CaseSummary,
+    kept: Option<SignalCase>,
+}
 
 /// All computed data of one experiment.
 pub struct StudyData<'a> {
     pub exp: &'a Experiment,
     pub model: Option<StiffnessModel>,
-    /// `stiffness[sweep][case]`.
+    /// `stiffness[sweep][case]`: kept for experiments without dynamics and for those whose
+    /// outputs read K_T ([`Needs::stiffness_cases`]); empty otherwise.
     pub stiffness: Vec<Vec<StiffnessCase>>,
-    /// One simulation per distinct crack state.
-    /// The responses' scalars; their y1 and F_m records are emptied once the clean signal of
-    /// each is taken (no output reads them), so that a sweep does not hold them all.
-    pub responses: Vec<Response>,
-    /// `clean[i]`: y1 − mean(y1) of `responses[i]` (m).
-    clean: Vec<Arc<Vec<f64>>>,
-    /// `case_response[sweep][case]`: index into `responses`.
-    pub case_response: Vec<Vec<usize>>,
-    /// `signals[sweep][case]`, empty when the experiment needs no dynamics.
-    pub signals: Vec<Vec<SignalCase>>,
-    pub analyzer: Option<SpectrumAnalyzer>,
+    /// `summaries[sweep][case]`, empty when the experiment needs no dynamics; None for a case
+    /// another shard computes.
+    pub summaries: Vec<Vec<Option<CaseSummary>>>,
+    /// The full signals of the cases a figure draws.
+    pub kept: HashMap<(usize, usize), SignalCase>,
+    /// Bands of the peak counts in each [`SignalSummary`].
+    pub peak_bands: Vec<[f64; 2]>,
+    /// Simulations run (distinct crack states simulated, healthy references included).
+    pub simulations: usize,
+    pub cpu: StageCpu,
     /// Contact analyses by steps per revolution, in the order asked (paper Fig. 4).
     pub contacts: Vec<(u32, ContactAnalysis)>,
     /// Fig. 5 studies, in the order asked.
@@ -157,11 +250,11 @@ impl<'a> StudyData<'a> {
             exp,
             model: None,
             stiffness: Vec::new(),
-            responses: Vec::new(),
-            clean: Vec::new(),
-            case_response: Vec::new(),
-            signals: Vec::new(),
-            analyzer: None,
+            summaries: Vec::new(),
+            kept: HashMap::new(),
+            peak_bands: needs.peak_bands.clone(),
+            simulations: 0,
+            cpu: StageCpu::default(),
             contacts: Vec::new(),
             ratio_studies: Vec::new(),
         };
@@ -182,180 +275,216 @@ impl<'a> StudyData<'a> {
             return Ok(data);
         }
         let model = StiffnessModel::new(&exp.pair, &exp.crack_path, &exp.model)?;
-        let mut cache = PairTableCache::new();
-        let points = exp.simulation.stiffness_grid_points;
-        // each distinct crack state once (pair tables shared through the cache)
-        let states = DistinctStates::of(exp);
-        let cases: Vec<StiffnessCase> = states
-            .first
-            .iter()
-            .map(|&(sw, c)| {
-                let cracks = &exp.sweeps[sw].cases[c].cracks;
-                Ok(StiffnessCase::new(Arc::new(
-                    model.mesh_stiffness(cracks, points, &mut cache)?,
-                )))
-            })
-            .collect::<Result<_, StudyError>>()?;
-        data.stiffness = states
-            .index
-            .iter()
-            .map(|row| row.iter().map(|&i| cases[i].clone()).collect())
-            .collect();
+        if needs.stiffness_cases || !needs.dynamics {
+            let mut cache = PairTableCache::new();
+            let points = exp.simulation.stiffness_grid_points;
+            // each distinct crack state once (pair tables shared through the cache)
+            let states = DistinctStates::of(exp);
+            let cases: Vec<StiffnessCase> = states
+                .first
+                .iter()
+                .map(|&(sw, c)| {
+                    let cracks = &exp.sweeps[sw].cases[c].cracks;
+                    Ok(StiffnessCase::new(Arc::new(
+                        model.mesh_stiffness(cracks, points, &mut cache)?,
+                    )))
+                })
+                .collect::<Result<_, StudyError>>()?;
+            data.stiffness = states
+                .index
+                .iter()
+                .map(|row| row.iter().map(|&i| cases[i].clone()).collect())
+                .collect();
+        }
         data.model = Some(model);
         Ok(data)
     }
 
-    /// Simulates every distinct crack state, [`dynamics::LANES`] states at a time in SIMD lanes
-    /// ([`dynamics::simulate_batch`]) and the batches in parallel; `tick` is called after each
+    /// Simulates, analyses and reduces every case the shard owns, streaming: the distinct crack
+    /// states are simulated [`dynamics::LANES`] at a time in SIMD lanes
+    /// ([`dynamics::simulate_batch`]), the batches in parallel, and each case is reduced to its
+    /// [`CaseSummary`] as soon as its state is simulated; only the cases of [`Needs::kept`] keep
+    /// their signals. The healthy case of every sweep is simulated first (by every shard): its
+    /// signal is the noise reference of the sweep's residuals. `tick` is called after each
     /// simulation.
-    pub fn simulate(&mut self, tick: &(dyn Fn() + Sync)) -> Result<(), StudyError> {
+    pub fn run_cases(
+        &mut self,
+        needs: &Needs,
+        shard: Shard,
+        tick: &(dyn Fn() + Sync),
+    ) -> Result<(), StudyError> {
         let exp = self.exp;
-        let DistinctStates {
-            first: order,
-            index: case_response,
-        } = DistinctStates::of(exp);
-        let batches: Vec<Vec<Result<Simulated, StudyError>>> = order
-            .par_chunks(dynamics::LANES)
-            .map(|chunk| {
-                let cases: Vec<dynamics::Case<'_>> = chunk
-                    .iter()
-                    .map(|&(s, c)| dynamics::Case {
-                        pair: &exp.pair,
-                        op: &exp.operating,
-                        sim: &exp.simulation,
-                        opts: &exp.model,
-                        stiffness: &self.stiffness[s][c].mesh,
-                    })
-                    .collect();
-                let out = dynamics::simulate_batch(&cases);
-                chunk.iter().for_each(|_| tick());
-                out.into_iter()
-                    .zip(chunk)
-                    .map(|(r, &(s, c))| {
-                        let mut r = r.map_err(|e| StudyError::Dynamics {
-                            case: exp.sweeps[s].cases[c].label.clone(),
-                            source: e,
-                        })?;
-                        let clean = Arc::new(noise::remove_mean(&r.y1));
-                        r.y1 = Vec::new();
-                        r.mesh_force = Vec::new();
-                        Ok((r, clean))
-                    })
-                    .collect()
-            })
+        let states = DistinctStates::of(exp);
+        let users = states.users();
+        // pair tables of the healthy teeth shared by every batch
+        let mut base_cache = PairTableCache::new();
+        if self.stiffness.is_empty() {
+            let model = self.model()?;
+            let points = exp.simulation.stiffness_grid_points;
+            let z = exp.pair.pinion.teeth;
+            model.mesh_stiffness(
+                &crate::params::CrackState::healthy(z),
+                points,
+                &mut base_cache,
+            )?;
+        }
+        // the healthy references, then every sweep's reference case
+        let mut healthy_states: Vec<usize> = states.index.iter().map(|row| row[0]).collect();
+        healthy_states.sort_unstable();
+        healthy_states.dedup();
+        let simulated = self.simulate_states(&healthy_states, &states, &base_cache, tick)?;
+        let n = simulated.first().map_or(0, |s| s.clean.len());
+        let analyzer = SpectrumAnalyzer::new(n, exp.simulation.sample_rate)
+            .map_err(|e| StudyError::Signal(e.to_string()))?;
+        let cx = CaseCx {
+            exp,
+            needs,
+            analyzer: &analyzer,
+            peak_bands: &self.peak_bands,
+            cpu: &self.cpu,
+        };
+        let snr = cx.snr();
+        let mut refs = Vec::with_capacity(exp.sweeps.len());
+        let mut outs = Vec::new();
+        let mut bufs = Buffers::default();
+        for (s, row) in states.index.iter().enumerate() {
+            let k = healthy_states.binary_search(&row[0]).unwrap_or(0);
+            let healthy = noise::HealthySignal::new(&simulated[k].clean, snr)
+                .map_err(|e| StudyError::Signal(e.to_string()))?;
+            let (out, rms) = cx.case(s, 0, &simulated[k], &healthy, None, &mut bufs)?;
+            refs.push(SweepRef {
+                healthy,
+                rms_original: rms[0],
+                rms_residual: rms[1],
+            });
+            if shard.owns(row[0]) {
+                outs.push(out);
+            }
+        }
+        // the other cases of the healthy states
+        for (k, &state) in healthy_states.iter().enumerate() {
+            if !shard.owns(state) {
+                continue;
+            }
+            let more: Vec<CaseOut> = users[state]
+                .par_iter()
+                .filter(|&&(_, c)| c > 0)
+                .map_init(Buffers::default, |b, &(s, c)| {
+                    cx.case(s, c, &simulated[k], &refs[s].healthy, Some(&refs[s]), b)
+                        .map(|o| o.0)
+                })
+                .collect::<Result<_, _>>()?;
+            outs.extend(more);
+        }
+        // every other state, streamed in batches
+        let rest: Vec<usize> = (0..states.first.len())
+            .filter(|i| shard.owns(*i) && healthy_states.binary_search(i).is_err())
             .collect();
-        let (responses, clean): (Vec<Response>, Vec<Arc<Vec<f64>>>) = batches
-            .into_iter()
-            .flatten()
-            .collect::<Result<Vec<_>, _>>()?
-            .into_iter()
-            .unzip();
-        self.responses = responses;
-        self.clean = clean;
-        self.case_response = case_response;
+        let batches: Vec<Vec<CaseOut>> = rest
+            .par_chunks(dynamics::LANES)
+            .map_init(
+                Buffers::default,
+                |b, chunk| -> Result<Vec<CaseOut>, StudyError> {
+                    let sims = self.simulate_states(chunk, &states, &base_cache, tick)?;
+                    let mut out = Vec::new();
+                    for (&state, sim) in chunk.iter().zip(&sims) {
+                        for &(s, c) in &users[state] {
+                            out.push(cx.case(s, c, sim, &refs[s].healthy, Some(&refs[s]), b)?.0);
+                        }
+                    }
+                    Ok(out)
+                },
+            )
+            .collect::<Result<_, _>>()?;
+        self.simulations += healthy_states.len() + rest.len();
+        let mut summaries: Vec<Vec<Option<CaseSummary>>> = exp
+            .sweeps
+            .iter()
+            .map(|sw| vec![None; sw.cases.len()])
+            .collect();
+        for o in outs.into_iter().chain(batches.into_iter().flatten()) {
+            summaries[o.sweep][o.case] = Some(o.summary);
+            if let Some(k) = o.kept {
+                self.kept.insert((o.sweep, o.case), k);
+            }
+        }
+        self.summaries = summaries;
         Ok(())
     }
 
-    /// Adds noise to every case and computes its residual, indicators and spectra (one FFT plan
-    /// for the whole experiment).
-    pub fn analyse(&mut self) -> Result<(), StudyError> {
+    /// Simulates the given distinct states (one batch of SIMD lanes per [`dynamics::LANES`]
+    /// states), their stiffness from the kept cases or tabulated here and dropped after.
+    fn simulate_states(
+        &self,
+        chunk: &[usize],
+        states: &DistinctStates,
+        base_cache: &PairTableCache,
+        tick: &(dyn Fn() + Sync),
+    ) -> Result<Vec<Simulated>, StudyError> {
         let exp = self.exp;
-        let case_response = &self.case_response;
-        let clean = &self.clean;
-        let n = clean.first().map(|c| c.len()).unwrap_or(0);
-        let analyzer = SpectrumAnalyzer::new(n, exp.simulation.sample_rate)
-            .map_err(|e| StudyError::Signal(e.to_string()))?;
-        // `snr_db: .inf` means no noise (docs/experiments.md): at the largest finite SNR,
-        // 10^(SNR/10) overflows, σ = 0 and the noise step adds exactly zero
-        let snr = match exp.simulation.snr_db {
-            f64::INFINITY => f64::MAX,
-            snr => snr,
-        };
-        let seed = exp.simulation.seed;
-        let signal_err = |e: &dyn std::fmt::Display| StudyError::Signal(e.to_string());
-        let mut signals = Vec::new();
-        for (s, row) in case_response.iter().enumerate() {
-            let healthy = &clean[row[0]];
-            // σ of n₂ once per sweep; the indicators of every case against the RMS of the
-            // healthy case's own noisy signals, computed once (the same numbers as per case)
-            let h = noise::HealthySignal::new(healthy, snr).map_err(|e| signal_err(&e))?;
-            let one = |c: usize, ri: usize| -> Result<SignalCase, StudyError> {
-                let x = &clean[ri];
-                let (mut original, mut residual) = (Vec::new(), Vec::new());
-                let info = noise::noisy_case_into(
-                    x,
-                    &h,
-                    snr,
-                    seed,
-                    noise_case_key(s, c),
-                    &mut original,
-                    &mut residual,
-                )
-                .map_err(|e| signal_err(&e))?;
-                let mut fft = FftBuffers::default();
-                let mut spec = |v: &[f64]| -> Result<Spectrum, StudyError> {
-                    let mut amplitude = Vec::new();
-                    analyzer
-                        .amplitude_into(v, &mut fft, &mut amplitude)
-                        .map_err(|e| signal_err(&e))?;
-                    Ok(Spectrum {
-                        n: analyzer.len(),
-                        fs: analyzer.fs(),
-                        amplitude,
-                    })
-                };
-                let (lo, hi) = x
-                    .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-                        (a.min(v), b.max(v))
-                    });
-                Ok(SignalCase {
-                    clean_rms: (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt(),
-                    clean_half_range: 0.5 * (hi - lo),
-                    clean: x.clone(),
-                    response: ri,
-                    original: None,
-                    residual: None,
-                    spectrum_original: spec(&original)?,
-                    spectrum_residual: spec(&residual)?,
-                    noisy: NoisyCase {
-                        original,
-                        residual,
-                        seed: info.seed,
-                        stream_case: info.stream_case,
-                        stream_healthy: info.stream_healthy,
-                        sigma_case: info.sigma_case,
-                        sigma_healthy: info.sigma_healthy,
-                    },
-                })
-            };
-            let mut first = one(0, row[0])?;
-            first.original = indicators::reference_indicators(&first.noisy.original).ok();
-            first.residual = indicators::reference_indicators(&first.noisy.residual).ok();
-            // case_indicators' reference: the RMS of the healthy noisy signal (None: undefined)
-            let rms_orig = indicators::rms(&first.noisy.original).ok();
-            let rms_res = indicators::rms(&first.noisy.residual).ok();
-            let against = |x: &[f64], rms_h: Option<f64>| {
-                rms_h.and_then(|r| indicators::indicators(x, r).ok())
-            };
-            let rest: Vec<SignalCase> = row[1..]
-                .par_iter()
-                .enumerate()
-                .map(|(i, &ri)| {
-                    let mut case = one(i + 1, ri)?;
-                    case.original = against(&case.noisy.original, rms_orig);
-                    case.residual = against(&case.noisy.residual, rms_res);
-                    Ok(case)
-                })
-                .collect::<Result<_, StudyError>>()?;
-            let mut cases = Vec::with_capacity(row.len());
-            cases.push(first);
-            cases.extend(rest);
-            signals.push(cases);
+        if chunk.len() > dynamics::LANES {
+            return chunk
+                .par_chunks(dynamics::LANES)
+                .map(|c| self.simulate_states(c, states, base_cache, tick))
+                .collect::<Result<Vec<_>, _>>()
+                .map(|v| v.into_iter().flatten().collect());
         }
-        self.signals = signals;
-        self.analyzer = Some(analyzer);
-        Ok(())
+        let start = Instant::now();
+        let meshes: Vec<Arc<MeshStiffness>> = if self.stiffness.is_empty() {
+            let model = self.model()?;
+            let mut cache = base_cache.clone();
+            chunk
+                .iter()
+                .map(|&i| {
+                    let (s, c) = states.first[i];
+                    let cracks = &exp.sweeps[s].cases[c].cracks;
+                    Ok(Arc::new(model.mesh_stiffness(
+                        cracks,
+                        exp.simulation.stiffness_grid_points,
+                        &mut cache,
+                    )?))
+                })
+                .collect::<Result<_, StudyError>>()?
+        } else {
+            chunk
+                .iter()
+                .map(|&i| {
+                    let (s, c) = states.first[i];
+                    self.stiffness[s][c].mesh.clone()
+                })
+                .collect()
+        };
+        let cases: Vec<dynamics::Case<'_>> = meshes
+            .iter()
+            .map(|m| dynamics::Case {
+                pair: &exp.pair,
+                op: &exp.operating,
+                sim: &exp.simulation,
+                opts: &exp.model,
+                stiffness: m,
+            })
+            .collect();
+        let out = dynamics::simulate_batch(&cases);
+        chunk.iter().for_each(|_| tick());
+        let sims = out
+            .into_iter()
+            .zip(chunk)
+            .map(|(r, &i)| {
+                let (s, c) = states.first[i];
+                let r = r.map_err(|e| StudyError::Dynamics {
+                    case: exp.sweeps[s].cases[c].label.clone(),
+                    source: e,
+                })?;
+                Ok(Simulated {
+                    mesh_force_min: r.mesh_force_min,
+                    mesh_force_max: r.mesh_force_max,
+                    contact_loss: r.contact_loss,
+                    clean: Arc::new(noise::remove_mean(&r.y1)),
+                })
+            })
+            .collect();
+        StageCpu::add(&self.cpu.dynamics, start);
+        sims
     }
 
     /// The stiffness model (when the experiment needs stiffness).
@@ -363,6 +492,20 @@ impl<'a> StudyData<'a> {
         self.model
             .as_ref()
             .ok_or_else(|| StudyError::Internal("stiffness model not built".into()))
+    }
+
+    /// The summary of a case (None when it was not computed).
+    pub fn summary(&self, sweep: usize, case: usize) -> Option<&CaseSummary> {
+        self.summaries.get(sweep)?.get(case)?.as_ref()
+    }
+
+    /// The full signals of a case an output declared in its needs ([`Needs::keep_case`]).
+    pub fn kept(&self, sweep: usize, case: usize) -> Result<&SignalCase, StudyError> {
+        self.kept.get(&(sweep, case)).ok_or_else(|| {
+            StudyError::Internal(format!(
+                "the signals of case {case} of sweep {sweep} were not kept"
+            ))
+        })
     }
 
     /// The contact analysis at `steps` per revolution.
@@ -385,31 +528,154 @@ impl<'a> StudyData<'a> {
 
     /// The spectrum peak (amplitude, frequency) of a case in the analysis band.
     pub fn spectral_peak(&self, sweep: usize, case: usize, s: SignalKind) -> Option<(f64, f64)> {
-        let band = self.exp.analysis.spectrum_band;
-        let p = self
-            .signals
-            .get(sweep)?
-            .get(case)?
-            .spectrum(s)
-            .band_peak(band[0], band[1])?;
-        Some((p.amplitude, p.frequency))
+        self.summary(sweep, case)?.signal(s).band_peak
+    }
+}
+
+/// The inputs of the per-case signal stage.
+struct CaseCx<'x> {
+    exp: &'x Experiment,
+    needs: &'x Needs,
+    analyzer: &'x SpectrumAnalyzer,
+    peak_bands: &'x [[f64; 2]],
+    cpu: &'x StageCpu,
+}
+
+impl CaseCx<'_> {
+    /// The SNR of the noise step: `snr_db: .inf` means no noise (docs/experiments.md): at the
+    /// largest finite SNR, 10^(SNR/10) overflows, σ = 0 and the noise step adds exactly zero.
+    fn snr(&self) -> f64 {
+        match self.exp.simulation.snr_db {
+            f64::INFINITY => f64::MAX,
+            snr => snr,
+        }
     }
 
-    /// The peaks of the shaft-order spectrum in `band` (Hz) under the experiment's prominence
-    /// rule (docs/model.md §5.2).
-    pub fn band_peaks(
+    /// Noise, residual, indicators and (where asked) spectra of case `c` of sweep `s`, reduced
+    /// to its summary (docs/model.md §4.8, §5). `against` is None for the sweep's reference
+    /// case 0, whose indicators use its own RMS; the RMS of its noisy original and residual is
+    /// returned.
+    fn case(
         &self,
-        sweep: usize,
-        case: usize,
-        s: SignalKind,
-        band: [f64; 2],
-    ) -> Option<Vec<SpectralPeak>> {
-        let spec = self.signals.get(sweep)?.get(case)?.spectrum(s);
-        Some(spec.harmonic_peaks(
-            self.exp.operating.shaft_frequency,
-            band[0],
-            band[1],
-            MinProminence::RelativeToBandMax(self.exp.analysis.peak_prominence_ratio),
+        s: usize,
+        c: usize,
+        sim: &Simulated,
+        healthy: &noise::HealthySignal<'_>,
+        against: Option<&SweepRef<'_>>,
+        b: &mut Buffers,
+    ) -> Result<(CaseOut, [Option<f64>; 2]), StudyError> {
+        let start = Instant::now();
+        let exp = self.exp;
+        let signal_err = |e: &dyn std::fmt::Display| StudyError::Signal(e.to_string());
+        let x = &sim.clean;
+        let info = noise::noisy_case_into(
+            x,
+            healthy,
+            self.snr(),
+            exp.simulation.seed,
+            noise_case_key(s, c),
+            &mut b.original,
+            &mut b.residual,
+        )
+        .map_err(|e| signal_err(&e))?;
+        let (ind_o, ind_r, rms) = match against {
+            None => (
+                indicators::reference_indicators(&b.original).ok(),
+                indicators::reference_indicators(&b.residual).ok(),
+                [
+                    indicators::rms(&b.original).ok(),
+                    indicators::rms(&b.residual).ok(),
+                ],
+            ),
+            Some(r) => {
+                let ind = |x: &[f64], rms_h: Option<f64>| {
+                    rms_h.and_then(|h| indicators::indicators(x, h).ok())
+                };
+                (
+                    ind(&b.original, r.rms_original),
+                    ind(&b.residual, r.rms_residual),
+                    [None, None],
+                )
+            }
+        };
+        let keep = self.needs.keeps(s, c);
+        let with_spectra = self.needs.spectra || keep == Some(true);
+        let band = exp.analysis.spectrum_band;
+        let shaft = exp.operating.shaft_frequency;
+        let prominence = MinProminence::RelativeToBandMax(exp.analysis.peak_prominence_ratio);
+        let mut spectrum = |v: &[f64],
+                            ind: Option<Indicators>|
+         -> Result<(SignalSummary, Option<Spectrum>), StudyError> {
+            let mut summary = SignalSummary {
+                indicators: ind,
+                band_peak: None,
+                peak_counts: Vec::new(),
+            };
+            if !with_spectra {
+                return Ok((summary, None));
+            }
+            self.analyzer
+                .amplitude_into(v, &mut b.fft, &mut b.amplitude)
+                .map_err(|e| signal_err(&e))?;
+            let spec = Spectrum {
+                n: self.analyzer.len(),
+                fs: self.analyzer.fs(),
+                amplitude: std::mem::take(&mut b.amplitude),
+            };
+            summary.band_peak = spec
+                .band_peak(band[0], band[1])
+                .map(|p| (p.amplitude, p.frequency));
+            summary.peak_counts = self
+                .peak_bands
+                .iter()
+                .map(|pb| spec.harmonic_peaks(shaft, pb[0], pb[1], prominence).len())
+                .collect();
+            if keep == Some(true) {
+                Ok((summary, Some(spec)))
+            } else {
+                b.amplitude = spec.amplitude;
+                Ok((summary, None))
+            }
+        };
+        let (original, spectrum_original) = spectrum(&b.original, ind_o)?;
+        let (residual, spectrum_residual) = spectrum(&b.residual, ind_r)?;
+        let (lo, hi) = x
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
+        let summary = CaseSummary {
+            mesh_force_min: sim.mesh_force_min,
+            mesh_force_max: sim.mesh_force_max,
+            contact_loss: sim.contact_loss,
+            clean_rms: (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt(),
+            clean_half_range: 0.5 * (hi - lo),
+            original,
+            residual,
+        };
+        let kept = keep.map(|_| SignalCase {
+            clean: x.clone(),
+            noisy: NoisyCase {
+                original: b.original.clone(),
+                residual: b.residual.clone(),
+                seed: info.seed,
+                stream_case: info.stream_case,
+                stream_healthy: info.stream_healthy,
+                sigma_case: info.sigma_case,
+                sigma_healthy: info.sigma_healthy,
+            },
+            spectrum_original,
+            spectrum_residual,
+        });
+        StageCpu::add(&self.cpu.signals, start);
+        Ok((
+            CaseOut {
+                sweep: s,
+                case: c,
+                summary,
+                kept,
+            },
+            rms,
         ))
     }
 }
@@ -459,20 +725,32 @@ impl DistinctStates {
             .collect();
         Self { first, index }
     }
+
+    /// `users()[i]`: every (sweep, case) with distinct state `i`, in sweep and case order.
+    pub fn users(&self) -> Vec<Vec<(usize, usize)>> {
+        let mut users = vec![Vec::new(); self.first.len()];
+        for (s, row) in self.index.iter().enumerate() {
+            for (c, &i) in row.iter().enumerate() {
+                users[i].push((s, c));
+            }
+        }
+        users
+    }
 }
 
 impl MetricSource for StudyData<'_> {
     fn value(&self, sweep: usize, case: usize, signal: SignalKind, metric: Metric) -> Option<f64> {
         match metric {
             Metric::Indicator(i) => {
-                let ind = self.signals.get(sweep)?.get(case)?.indicators(signal)?;
+                let ind = self
+                    .summary(sweep, case)?
+                    .signal(signal)
+                    .indicators
+                    .as_ref()?;
                 Some(i.get(ind))
             }
             Metric::SpectralPeak => self.spectral_peak(sweep, case, signal).map(|p| p.0),
-            Metric::MinMeshForce => {
-                let sc = self.signals.get(sweep)?.get(case)?;
-                Some(self.responses[sc.response].mesh_force_min)
-            }
+            Metric::MinMeshForce => Some(self.summary(sweep, case)?.mesh_force_min),
             Metric::KtMin => Some(self.stiffness.get(sweep)?.get(case)?.curve().min),
             Metric::KtMean => Some(self.stiffness.get(sweep)?.get(case)?.curve().mean),
             Metric::KtMax => Some(self.stiffness.get(sweep)?.get(case)?.curve().max),
@@ -506,7 +784,12 @@ impl MetricSource for StudyData<'_> {
         signal: SignalKind,
         band: [f64; 2],
     ) -> Option<usize> {
-        self.band_peaks(sweep, case, signal, band).map(|p| p.len())
+        let k = self.peak_bands.iter().position(|b| *b == band)?;
+        self.summary(sweep, case)?
+            .signal(signal)
+            .peak_counts
+            .get(k)
+            .copied()
     }
 
     /// The experiment's scalars: from the first contact analysis and Fig. 5 study asked for.

@@ -107,12 +107,9 @@ pub fn run(
     let mut data = StudyData::new(exp, &plan.needs)?;
     t.stiffness = start.elapsed();
     if plan.needs.dynamics {
-        let start = Instant::now();
-        data.simulate(tick)?;
-        t.dynamics = start.elapsed();
-        let start = Instant::now();
-        data.analyse()?;
-        t.signals = start.elapsed();
+        data.run_cases(&plan.needs, data::Shard::ALL, tick)?;
+        t.dynamics = data.cpu.dynamics();
+        t.signals = data.cpu.signals();
     }
     // the outputs' own analysis steps, then the builds, which only read
     let start = Instant::now();
@@ -357,16 +354,17 @@ fn flags(d: &StudyData, pair_warnings: &[String]) -> Vec<Flag> {
             });
         }
     }
-    for (s, row) in d.signals.iter().enumerate() {
+    for (s, row) in d.summaries.iter().enumerate() {
         let lost: Vec<String> = row
             .iter()
             .enumerate()
-            .filter(|(_, sc)| d.responses[sc.response].contact_loss)
+            .filter_map(|(c, sc)| sc.as_ref().map(|sc| (c, sc)))
+            .filter(|(_, sc)| sc.contact_loss)
             .map(|(c, sc)| {
                 format!(
                     "{} (min F_m = {} N)",
                     exp.sweeps[s].cases[c].label,
-                    format::num(d.responses[sc.response].mesh_force_min)
+                    format::num(sc.mesh_force_min)
                 )
             })
             .collect();
@@ -381,7 +379,7 @@ fn flags(d: &StudyData, pair_warnings: &[String]) -> Vec<Flag> {
             });
         }
     }
-    if !d.signals.is_empty() && exp.simulation.snr_db.is_infinite() {
+    if !d.summaries.is_empty() && exp.simulation.snr_db.is_infinite() {
         out.push(Flag {
             level: FlagLevel::Info,
             message: "No noise (snr_db = .inf): the healthy residual is zero, so residual indicators of the healthy case and percentage changes of the residual are undefined.".into(),

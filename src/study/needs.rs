@@ -23,6 +23,27 @@ pub struct Needs {
     pub ratio_studies: Vec<Fig5Cases>,
     /// Crack lengths (m) the stiffness model must represent, with the field that asks.
     pub cracks: Vec<(String, f64)>,
+    /// Every case's mesh stiffness kept for the outputs and metrics of K_T. Without it, a
+    /// dynamic experiment's stiffness of a crack state lives only while it is simulated.
+    pub stiffness_cases: bool,
+    /// Spectra of every case, reduced to the peak in the analysis band and the peak counts of
+    /// `peak_bands` (docs/model.md §5.2).
+    pub spectra: bool,
+    /// Bands (Hz) whose shaft-order peaks are counted in every case.
+    pub peak_bands: Vec<[f64; 2]>,
+    /// The cases whose full signals an output draws; every other case is reduced to its
+    /// summary as soon as it is analysed.
+    pub kept: Vec<Kept>,
+}
+
+/// Cases whose full signals (clean, noisy and, where asked, spectra) are kept.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kept {
+    pub sweep: usize,
+    /// One case, or every case of the sweep.
+    pub case: Option<usize>,
+    /// With the spectra of both signals.
+    pub spectra: bool,
 }
 
 impl Needs {
@@ -49,6 +70,45 @@ impl Needs {
         if self.ratio_studies.is_empty() {
             self.ratio_studies.push(Fig5Cases::paper());
         }
+    }
+
+    /// The full signals of case `case` of sweep `sweep` (with spectra when `spectra`).
+    pub fn keep_case(&mut self, sweep: usize, case: usize, spectra: bool) {
+        self.dynamics = true;
+        self.kept.push(Kept {
+            sweep,
+            case: Some(case),
+            spectra,
+        });
+    }
+
+    /// The full signals of every case of sweep `sweep`.
+    pub fn keep_sweep(&mut self, sweep: usize) {
+        self.dynamics = true;
+        self.kept.push(Kept {
+            sweep,
+            case: None,
+            spectra: false,
+        });
+    }
+
+    /// The count of shaft-order peaks in `band` (Hz) of every case.
+    pub fn peak_band(&mut self, band: [f64; 2]) {
+        self.dynamics = true;
+        self.spectra = true;
+        if !self.peak_bands.contains(&band) {
+            self.peak_bands.push(band);
+        }
+    }
+
+    /// Whether case `case` of sweep `sweep` keeps its full signals: None if not, else whether
+    /// with spectra.
+    pub fn keeps(&self, sweep: usize, case: usize) -> Option<bool> {
+        self.kept
+            .iter()
+            .filter(|k| k.sweep == sweep && k.case.is_none_or(|c| c == case))
+            .map(|k| k.spectra)
+            .reduce(|a, b| a || b)
     }
 
     /// A crack length asked for by the field `name` of the current item.

@@ -89,6 +89,12 @@ pub fn need_metrics(n: &mut Needs, metrics: &[Metric]) {
     if metrics.iter().any(Metric::needs_signal) {
         n.dynamics = true;
     }
+    if metrics.contains(&Metric::SpectralPeak) {
+        n.spectra = true;
+    }
+    if metrics.iter().any(|m| !m.needs_signal()) {
+        n.stiffness_cases = true;
+    }
 }
 
 /// A metric over a range of cases as the quantity `q`.

@@ -45,7 +45,7 @@ impl ClaimKind for PeakCount {
     }
 
     fn needs(&self, n: &mut Needs) {
-        n.dynamics = true;
+        n.peak_band(self.band);
     }
 
     fn decide(&self, src: &dyn MetricSource) -> Option<(String, bool)> {

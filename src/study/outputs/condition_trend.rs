@@ -119,7 +119,9 @@ impl Kind for ConditionTrend {
     }
 
     fn needs(&self, n: &mut Needs) {
-        n.dynamics = true;
+        for &s in &self.sweeps {
+            n.keep_sweep(s);
+        }
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Data, StudyError> {
@@ -136,10 +138,9 @@ impl Kind for ConditionTrend {
             .sweeps
             .iter()
             .map(|&s| {
-                let records: Vec<Vec<f64>> = d.signals[s]
-                    .iter()
-                    .map(|c| c.noisy.original.clone())
-                    .collect();
+                let records: Vec<Vec<f64>> = (0..exp.sweeps[s].cases.len())
+                    .map(|c| Ok(d.kept(s, c)?.noisy.original.clone()))
+                    .collect::<Result<_, StudyError>>()?;
                 condition_indicators_series(&records, &records[0], &cfg)
                     .map_err(|e| StudyError::Signal(e.to_string()))
             })

@@ -57,14 +57,15 @@ impl Kind for DynamicsSummary {
         );
         for &s in &self.sweeps {
             for (c, case) in exp.sweeps[s].cases.iter().enumerate() {
-                let sc = &d.signals[s][c];
-                let r = &d.responses[sc.response];
+                let sc = d
+                    .summary(s, c)
+                    .ok_or_else(|| StudyError::Internal("case not analysed".into()))?;
                 t.rows.push(vec![
                     exp.sweeps[s].id.clone().into(),
                     case.label.clone().into(),
-                    r.mesh_force_min.into(),
-                    r.mesh_force_max.into(),
-                    if r.contact_loss { "yes" } else { "no" }.into(),
+                    sc.mesh_force_min.into(),
+                    sc.mesh_force_max.into(),
+                    if sc.contact_loss { "yes" } else { "no" }.into(),
                     units::to_um(sc.clean_rms).into(),
                     units::to_um(sc.clean_half_range).into(),
                 ]);

@@ -72,6 +72,7 @@ impl Kind for MeshStiffness {
 
     fn needs(&self, n: &mut Needs) {
         n.stiffness = true;
+        n.stiffness_cases = true;
     }
 
     /// Samples K_T over a revolution for the shown cases (memoised in the analysed data).

@@ -43,6 +43,7 @@ impl Kind for NaturalFrequencies {
 
     fn needs(&self, n: &mut Needs) {
         n.stiffness = true;
+        n.stiffness_cases = true;
         n.dynamics = true;
     }
 

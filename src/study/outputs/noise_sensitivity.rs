@@ -81,7 +81,7 @@ impl Kind for NoiseSensitivity {
     }
 
     fn needs(&self, n: &mut Needs) {
-        n.dynamics = true;
+        n.keep_sweep(self.sweep);
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Data, StudyError> {
@@ -89,17 +89,20 @@ impl Kind for NoiseSensitivity {
         let (sweep, signal) = (self.sweep, self.signal);
         let snr = exp.simulation.snr_db;
         let base_seed = exp.simulation.seed;
-        let healthy = d.signals[sweep][0].clean.clone();
+        let cleans: Vec<&[f64]> = (0..exp.sweeps[sweep].cases.len())
+            .map(|c| Ok(d.kept(sweep, c)?.clean.as_slice()))
+            .collect::<Result<_, StudyError>>()?;
+        let healthy = cleans[0];
         // raw[k][c][i]: indicator i of case c with noise seed k
         let raw: PerSeed = (0..self.seeds as u64)
             .into_par_iter()
             .map(|k| -> Result<Vec<Vec<f64>>, StudyError> {
                 let seed = base_seed.wrapping_add(k);
-                let noisy: Vec<NoisyCase> = d.signals[sweep]
+                let noisy: Vec<NoisyCase> = cleans
                     .iter()
                     .enumerate()
-                    .map(|(c, sc)| {
-                        noise::noisy_case(&sc.clean, &healthy, snr, seed, noise_case_key(sweep, c))
+                    .map(|(c, x)| {
+                        noise::noisy_case(x, healthy, snr, seed, noise_case_key(sweep, c))
                     })
                     .collect::<Result<_, _>>()
                     .map_err(|e| StudyError::Signal(e.to_string()))?;

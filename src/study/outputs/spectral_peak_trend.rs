@@ -75,6 +75,7 @@ impl Kind for SpectralPeakTrend {
 
     fn needs(&self, n: &mut Needs) {
         n.dynamics = true;
+        n.spectra = true;
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Vec<Trend>, StudyError> {

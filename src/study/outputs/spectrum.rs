@@ -71,12 +71,12 @@ impl Kind for Spectrum {
     }
 
     fn needs(&self, n: &mut Needs) {
-        n.dynamics = true;
+        n.keep_case(self.sweep, self.case, true);
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Data, StudyError> {
         let exp = d.exp;
-        let spec = d.signals[self.sweep][self.case].spectrum(self.signal);
+        let spec = d.kept(self.sweep, self.case)?.spectrum(self.signal)?;
         let band = self.band;
         let prom = MinProminence::RelativeToBandMax(exp.analysis.peak_prominence_ratio);
         let mut labelled: Vec<SpectralPeak> = Vec::new();
@@ -103,14 +103,14 @@ impl Kind for Spectrum {
             band_peak: spec.band_peak(ab[0], ab[1]),
             counted: self
                 .count_band
-                .map(|cb| d.band_peaks(self.sweep, self.case, self.signal, cb).unwrap_or_default()),
+                .map(|cb| spec.harmonic_peaks(exp.operating.shaft_frequency, cb[0], cb[1], prom)),
         })
     }
 
     fn build(&self, m: &Meta, d: &StudyData, data: Data) -> Result<Built, StudyError> {
         let exp = d.exp;
         let sw = &exp.sweeps[self.sweep];
-        let spec = d.signals[self.sweep][self.case].spectrum(self.signal);
+        let spec = d.kept(self.sweep, self.case)?.spectrum(self.signal)?;
         let band = self.band;
         let bins = spec.bins_in(band[0], band[1]);
         let mut f = figure(

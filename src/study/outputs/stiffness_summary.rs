@@ -34,6 +34,7 @@ impl Kind for StiffnessSummary {
 
     fn needs(&self, n: &mut Needs) {
         n.stiffness = true;
+        n.stiffness_cases = true;
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Vec<Vec<f64>>, StudyError> {

@@ -44,7 +44,7 @@ impl Kind for TimeSignal {
     }
 
     fn needs(&self, n: &mut Needs) {
-        n.dynamics = true;
+        n.keep_case(self.sweep, self.case, false);
     }
 
     fn analyse(&self, _d: &StudyData) -> Result<(), StudyError> {
@@ -54,7 +54,10 @@ impl Kind for TimeSignal {
     fn build(&self, m: &Meta, d: &StudyData, _: ()) -> Result<Built, StudyError> {
         let exp = d.exp;
         let sw = &exp.sweeps[self.sweep];
-        let sc = &d.signals[self.sweep][self.case];
+        let sc = d.kept(self.sweep, self.case)?;
+        let summary = d
+            .summary(self.sweep, self.case)
+            .ok_or_else(|| StudyError::Internal("case not analysed".into()))?;
         let fs = exp.simulation.sample_rate;
         let y = sc.signal(self.signal);
         let word = capitalise(self.signal.word());
@@ -74,7 +77,7 @@ impl Kind for TimeSignal {
             (0..y.len()).map(|i| i as f64 / fs).collect(),
             y.iter().map(|v| units::to_um(*v)).collect(),
         ));
-        match sc.indicators(self.signal) {
+        match &summary.signal(self.signal).indicators {
             Some(ind) => f.notes = indicator_notes(ind),
             None => f
                 .notes
