@@ -247,8 +247,8 @@ pub fn run(files: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError>
             eprintln!("stage timings ({} threads):", rayon::current_num_threads());
             eprintln!("  load + validate     {}", ms(load));
             eprintln!("  stiffness tables    {}", ms(s.stiffness));
-            eprintln!("  dynamics (RK4)      {}", ms(s.dynamics));
-            eprintln!("  noise + indicators + spectra {}", ms(s.signals));
+            eprintln!("  dynamics (RK4, CPU) {}", ms(s.dynamics));
+            eprintln!("  noise + indicators + spectra (CPU) {}", ms(s.signals));
             eprintln!("  figures + tables    {}", ms(s.outputs));
             eprintln!("  claims              {}", ms(s.claims));
             eprintln!("  render + write      {}", ms(write));

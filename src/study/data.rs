@@ -21,7 +21,7 @@ use std::collections::HashMap;
 use std::f64::consts::PI;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, OnceLock};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// Angular samples per revolution used for K_T statistics and stiffness figures (0.01°).
 pub const KT_SAMPLES: usize = 36_000;
@@ -167,16 +167,23 @@ impl Shard {
     }
 }
 
-/// CPU time (summed over threads) of the simulations and of the signal stage.
+/// CPU time (the working threads' own, summed) of the simulations and of the signal stage: on
+/// a shared machine the wall time of a stage counts the time other processes take.
 #[derive(Debug, Default)]
 pub struct StageCpu {
     dynamics: AtomicU64,
     signals: AtomicU64,
 }
 
+/// The calling thread's CPU time (ns).
+fn thread_cpu_ns() -> u64 {
+    let t = rustix::time::clock_gettime(rustix::time::ClockId::ThreadCPUTime);
+    (t.tv_sec as u64).saturating_mul(1_000_000_000) + t.tv_nsec as u64
+}
+
 impl StageCpu {
-    fn add(counter: &AtomicU64, since: Instant) {
-        counter.fetch_add(since.elapsed().as_nanos() as u64, Ordering::Relaxed);
+    fn add(counter: &AtomicU64, since: u64) {
+        counter.fetch_add(thread_cpu_ns().saturating_sub(since), Ordering::Relaxed);
     }
     pub fn dynamics(&self) -> Duration {
         Duration::from_nanos(self.dynamics.load(Ordering::Relaxed))
@@ -429,7 +436,7 @@ impl<'a> StudyData<'a> {
                 .collect::<Result<Vec<_>, _>>()
                 .map(|v| v.into_iter().flatten().collect());
         }
-        let start = Instant::now();
+        let start = thread_cpu_ns();
         let meshes: Vec<Arc<MeshStiffness>> = if self.stiffness.is_empty() {
             let model = self.model()?;
             let mut cache = base_cache.clone();
@@ -564,7 +571,7 @@ impl CaseCx<'_> {
         against: Option<&SweepRef<'_>>,
         b: &mut Buffers,
     ) -> Result<(CaseOut, [Option<f64>; 2]), StudyError> {
-        let start = Instant::now();
+        let start = thread_cpu_ns();
         let exp = self.exp;
         let signal_err = |e: &dyn std::fmt::Display| StudyError::Signal(e.to_string());
         let x = &sim.clean;

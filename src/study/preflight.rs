@@ -84,31 +84,45 @@ pub fn models(exp: &Experiment, mesh: &MeshGeometry, needs: &Needs) -> Result<()
     })?;
     cracks(exp, &model, needs)?;
     if needs.dynamics {
-        simulation_budget(exp)?;
+        simulation_budget(exp, needs)?;
         sampling(exp, mesh, &model)?;
     }
     Ok(())
 }
 
-/// The most kept samples over all simulations of one experiment (distinct crack states × kept
-/// record): about 50 bytes of signals, spectra and indicators per sample, so ≈ 0.5 GB
-/// (docs/experiments.md, "Limits").
+/// The most samples of the full signals one experiment holds (the cases its figures draw ×
+/// kept record): about 50 bytes of signals and spectra per sample, so ≈ 0.5 GB
+/// (docs/experiments.md, "Limits"). Every other case is reduced to its summary as soon as it
+/// is analysed.
 pub const MAX_SIMULATED_SAMPLES: f64 = 1e7;
 
-/// Every simulation's record is held until the analysis: their total is bounded.
-fn simulation_budget(exp: &Experiment) -> Result<(), InputError> {
-    let sims = super::data::DistinctStates::of(exp).first.len();
+/// The signals of the cases a figure draws are held until the figures are built: their total
+/// is bounded.
+fn simulation_budget(exp: &Experiment, needs: &Needs) -> Result<(), InputError> {
+    let kept_cases: std::collections::HashSet<(usize, usize)> = needs
+        .kept
+        .iter()
+        .flat_map(|k| {
+            let all = 0..exp.sweeps.get(k.sweep).map_or(0, |s| s.cases.len());
+            let cases: Vec<usize> = match k.case {
+                Some(c) => vec![c],
+                None => all.collect(),
+            };
+            cases.into_iter().map(move |c| (k.sweep, c))
+        })
+        .collect();
+    let held = kept_cases.len();
     let s = &exp.simulation;
     let kept =
         (s.sample_rate / exp.operating.shaft_frequency).round() * f64::from(s.kept_revolutions);
-    if sims as f64 * kept > MAX_SIMULATED_SAMPLES {
+    if held as f64 * kept > MAX_SIMULATED_SAMPLES {
         return Err(exp.error(
-            "sweeps",
+            "outputs",
             format!(
-                "experiment `{}`: {sims} distinct crack cases × {kept} kept samples each are more than the {MAX_SIMULATED_SAMPLES:e} samples one experiment may simulate",
+                "experiment `{}`: the figures draw the full signals of {held} cases × {kept} kept samples each, more than the {MAX_SIMULATED_SAMPLES:e} samples one experiment may hold",
                 exp.id
             ),
-            Some("use fewer cases, fewer kept_revolutions or a lower sample_rate_hz, or split the study into several experiments".into()),
+            Some("draw fewer cases (time_signal, spectrum, condition_trend, noise_sensitivity), use fewer kept_revolutions or a lower sample_rate_hz, or split the study into several experiments".into()),
         ));
     }
     Ok(())
