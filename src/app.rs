@@ -4,8 +4,9 @@ use crate::experiment::{Experiment, InputError};
 use crate::paths::{self, OutputError};
 use crate::report::{self, RunMeta};
 use crate::results::{StudyResults, Verdict};
-use crate::study::{self, Timings};
+use crate::study::{self, CaseCache, Compute, Shard, ShardPart, Timings};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde::{Deserialize, Serialize};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -65,6 +66,10 @@ pub struct RunOptions {
     /// Allow `jobs` above the number of CPUs (up to [`MAX_JOBS`]).
     pub force_jobs: bool,
     pub timings: bool,
+    /// Compute only this shard of the cases and write its part into `out` (`--shard I/N`).
+    pub shard: Option<Shard>,
+    /// The results cache directory (`--cache DIR`).
+    pub cache: Option<PathBuf>,
 }
 
 /// The most worker threads even with `--force-jobs`.
@@ -101,6 +106,13 @@ pub struct RunSummary {
     pub claims_agree: usize,
     pub claims_differ: usize,
     pub seconds: f64,
+    /// Cases analysed in this run (the rest came from the cache), of `cases` in all.
+    pub cases_computed: usize,
+    pub cases: usize,
+    /// How the run used the cache, when it had one.
+    pub cache: Option<study::CacheStats>,
+    /// The shard whose part was written (`--shard`), instead of a report.
+    pub shard: Option<Shard>,
 }
 
 /// Loads and validates experiment files (the `check` command), with each experiment's validity
@@ -116,22 +128,38 @@ pub struct ComputeTimings {
     pub experiments: Vec<(String, Duration)>,
 }
 
-/// Computes every experiment (simulations in parallel inside each); `tick` after each simulation.
+/// Computes every experiment (simulations in parallel inside each); `tick` after each case.
 pub fn compute(
     exps: &[Experiment],
+    tick: &(dyn Fn() + Sync),
+) -> Result<(StudyResults, ComputeTimings), AppError> {
+    compute_with(exps, None, tick)
+}
+
+fn failure(e: &Experiment, err: study::StudyError) -> AppError {
+    AppError::Failure(format!(
+        "experiment `{}` ({}): {err}",
+        e.id,
+        e.source.display()
+    ))
+}
+
+/// [`compute`], each case through the cache when one is given.
+pub fn compute_with(
+    exps: &[Experiment],
+    cache: Option<&CaseCache>,
     tick: &(dyn Fn() + Sync),
 ) -> Result<(StudyResults, ComputeTimings), AppError> {
     let mut results = Vec::with_capacity(exps.len());
     let mut t = ComputeTimings::default();
     for e in exps {
         let start = Instant::now();
-        let (r, st) = study::run(e, tick).map_err(|err| {
-            AppError::Failure(format!(
-                "experiment `{}` ({}): {err}",
-                e.id,
-                e.source.display()
-            ))
-        })?;
+        let cx = Compute {
+            shard: Shard::ALL,
+            cache,
+            tick,
+        };
+        let (r, st) = study::run_with(e, cx).map_err(|err| failure(e, err))?;
         t.stages += st;
         t.experiments.push((e.id.clone(), start.elapsed()));
         results.push(r);
@@ -174,7 +202,7 @@ fn progress_bar(total: usize) -> ProgressBar {
         },
     );
     if let Ok(style) =
-        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} simulations ({elapsed})")
+        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} cases ({elapsed}, ETA {eta})")
     {
         bar.set_style(style.progress_chars("=> "));
     }
@@ -203,11 +231,39 @@ pub fn run(files: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError>
         let t_load = Instant::now();
         let exps = study::load_all(files)?;
         let load = t_load.elapsed();
-        let total: usize = exps.iter().map(study::simulation_count).sum();
+        let shard = opts.shard.unwrap_or(Shard::ALL);
+        let total: usize = exps.iter().map(|e| study::case_count(e, shard)).sum();
+        let cache = opts
+            .cache
+            .as_deref()
+            .map(CaseCache::open)
+            .transpose()
+            .map_err(|e| AppError::Usage(e.to_string()))?;
         let bar = progress_bar(total);
-        bar.set_message("simulating");
+        bar.set_message(if opts.shard.is_some() {
+            format!("shard {}/{}", shard.index, shard.count)
+        } else {
+            "analysing".into()
+        });
         let tick = || bar.inc(1);
-        let (results, timings) = compute(&exps, &tick)?;
+        if let Some(shard) = opts.shard {
+            let r = write_shard(files, &exps, shard, cache.as_ref(), &tick, &out);
+            bar.finish_and_clear();
+            let (computed, cases) = r?;
+            return Ok(RunSummary {
+                experiments: exps.len(),
+                figures: 0,
+                tables: 0,
+                claims_agree: 0,
+                claims_differ: 0,
+                seconds: start.elapsed().as_secs_f64(),
+                cases_computed: computed,
+                cases,
+                cache: cache.map(|c| c.stats()),
+                shard: Some(shard),
+            });
+        }
+        let (results, timings) = compute_with(&exps, cache.as_ref(), &tick)?;
         bar.finish_and_clear();
         let t_write = Instant::now();
         let commit = files
@@ -229,20 +285,50 @@ pub fn run(files: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError>
         report::write_into(&results, &meta, &out)
             .map_err(|e| AppError::Failure(format!("{} ({})", e, opts.out.display())))?;
         let write = t_write.elapsed();
-        let claims = results.experiments.iter().flat_map(|e| &e.claims);
-        let agree = claims
-            .clone()
-            .filter(|c| c.verdict == Verdict::Agrees)
-            .count();
-        let summary = RunSummary {
-            experiments: results.experiments.len(),
-            figures: results.experiments.iter().map(|e| e.figures.len()).sum(),
-            tables: results.experiments.iter().map(|e| e.tables.len()).sum(),
-            claims_agree: agree,
-            claims_differ: claims.count() - agree,
-            seconds: start.elapsed().as_secs_f64(),
-        };
+        let summary = summary_of(
+            &results,
+            start,
+            timings.stages.cases_computed,
+            total,
+            cache.map(|c| c.stats()),
+        );
         if opts.timings {
+            print_timings(&timings, load, write, start.elapsed());
+        }
+        Ok(summary)
+    })
+}
+
+/// The summary of a written report.
+fn summary_of(
+    results: &StudyResults,
+    start: Instant,
+    cases_computed: usize,
+    cases: usize,
+    cache: Option<study::CacheStats>,
+) -> RunSummary {
+    let claims = results.experiments.iter().flat_map(|e| &e.claims);
+    let agree = claims
+        .clone()
+        .filter(|c| c.verdict == Verdict::Agrees)
+        .count();
+    RunSummary {
+        experiments: results.experiments.len(),
+        figures: results.experiments.iter().map(|e| e.figures.len()).sum(),
+        tables: results.experiments.iter().map(|e| e.tables.len()).sum(),
+        claims_agree: agree,
+        claims_differ: claims.count() - agree,
+        seconds: start.elapsed().as_secs_f64(),
+        cases_computed,
+        cases,
+        cache,
+        shard: None,
+    }
+}
+
+fn print_timings(timings: &ComputeTimings, load: Duration, write: Duration, total: Duration) {
+    {
+        {
             let s = &timings.stages;
             eprintln!("stage timings ({} threads):", rayon::current_num_threads());
             eprintln!("  load + validate     {}", ms(load));
@@ -252,12 +338,264 @@ pub fn run(files: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError>
             eprintln!("  figures + tables    {}", ms(s.outputs));
             eprintln!("  claims              {}", ms(s.claims));
             eprintln!("  render + write      {}", ms(write));
-            eprintln!("  total               {}", ms(start.elapsed()));
+            eprintln!("  total               {}", ms(total));
             eprintln!("per experiment:");
             for (id, d) in &timings.experiments {
                 eprintln!("  {id:<28}{}", ms(*d));
             }
         }
-        Ok(summary)
+    }
+}
+
+/// The manifest of a shard directory (`gearcrack run --shard I/N --out DIR`).
+#[derive(Debug, Serialize, Deserialize)]
+struct ShardManifest {
+    format: String,
+    gearcrack: String,
+    shard: usize,
+    count: usize,
+    experiments: Vec<ManifestEntry>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+struct ManifestEntry {
+    id: String,
+    /// The experiment file, as an absolute path (the merge reads it again).
+    source: PathBuf,
+    fingerprint: String,
+    /// The part's file, relative to the shard directory.
+    part: PathBuf,
+}
+
+const SHARD_FORMAT: &str = "gearcrack-shard 1";
+
+/// Computes one shard's part of every experiment and writes the parts with their manifest into
+/// `out` (replaced atomically, like a report); returns (cases computed, cases of the shard).
+fn write_shard(
+    files: &[PathBuf],
+    exps: &[Experiment],
+    shard: Shard,
+    cache: Option<&CaseCache>,
+    tick: &(dyn Fn() + Sync),
+    out: &paths::OutputGuard,
+) -> Result<(usize, usize), AppError> {
+    let mut parts = Vec::with_capacity(exps.len());
+    let mut computed = 0;
+    let mut cases = 0;
+    for e in exps {
+        let cx = Compute { shard, cache, tick };
+        let (part, t) = study::run_shard(e, cx).map_err(|err| failure(e, err))?;
+        computed += t.cases_computed;
+        cases += part.cases.len();
+        parts.push(part);
+    }
+    let mut manifest = ShardManifest {
+        format: SHARD_FORMAT.into(),
+        gearcrack: env!("CARGO_PKG_VERSION").into(),
+        shard: shard.index,
+        count: shard.count,
+        experiments: Vec::new(),
+    };
+    for (f, (e, p)) in files.iter().zip(exps.iter().zip(&parts)) {
+        let source = std::fs::canonicalize(f)
+            .map_err(|err| AppError::Failure(format!("cannot resolve `{}`: {err}", f.display())))?;
+        manifest.experiments.push(ManifestEntry {
+            id: e.id.clone(),
+            source,
+            fingerprint: p.fingerprint.clone(),
+            part: paths::shard_part(&e.id),
+        });
+    }
+    out.write(|dir| -> Result<(), std::io::Error> {
+        for (m, p) in manifest.experiments.iter().zip(&parts) {
+            let path = dir.join(&m.part);
+            if let Some(parent) = path.parent() {
+                std::fs::create_dir_all(parent)?;
+            }
+            std::fs::write(path, serde_json::to_vec(p).map_err(std::io::Error::other)?)?;
+        }
+        std::fs::write(
+            paths::shard_manifest(dir),
+            serde_json::to_vec_pretty(&manifest).map_err(std::io::Error::other)?,
+        )
     })
+    .map_err(|e| AppError::Failure(format!("cannot write the shard: {e}")))?;
+    Ok((computed, cases))
+}
+
+/// One shard directory given to `merge`.
+struct GivenShard {
+    dir: PathBuf,
+    manifest: ShardManifest,
+}
+
+fn read_manifest(dir: &Path) -> Result<ShardManifest, AppError> {
+    let path = paths::shard_manifest(dir);
+    let bytes = std::fs::read(&path).map_err(|e| {
+        AppError::Usage(format!(
+            "`{}` is not a gearcrack shard directory: cannot read `{}` ({e})\n  hint: give the --out directories of `gearcrack run --shard I/N`",
+            dir.display(),
+            path.display()
+        ))
+    })?;
+    let m: ShardManifest = serde_json::from_slice(&bytes).map_err(|e| {
+        AppError::Usage(format!("`{}`: not a shard manifest ({e})", path.display()))
+    })?;
+    if m.format != SHARD_FORMAT || m.gearcrack != env!("CARGO_PKG_VERSION") {
+        return Err(AppError::Usage(format!(
+            "`{}` was written by gearcrack {} ({}); this is gearcrack {} ({SHARD_FORMAT})\n  hint: compute every shard with the same gearcrack",
+            path.display(),
+            m.gearcrack,
+            m.format,
+            env!("CARGO_PKG_VERSION")
+        )));
+    }
+    Ok(m)
+}
+
+/// Checks that the shard directories hold every shard of one run exactly once; the shards in
+/// index order.
+fn check_shards(mut given: Vec<GivenShard>) -> Result<Vec<GivenShard>, AppError> {
+    let Some(first) = given.first() else {
+        return Err(AppError::Usage(
+            "`merge` needs at least one shard directory".into(),
+        ));
+    };
+    let count = first.manifest.count;
+    let name = |g: &GivenShard| format!("{}/{}", g.manifest.shard, g.manifest.count);
+    if let Some(g) = given.iter().find(|g| g.manifest.count != count) {
+        return Err(AppError::Usage(format!(
+            "shard {} in `{}` belongs to a run of {} shards, shard {} in `{}` to one of {count}\n  hint: merge the shards of one run",
+            name(g),
+            g.dir.display(),
+            g.manifest.count,
+            name(first),
+            first.dir.display()
+        )));
+    }
+    let ids = |g: &GivenShard| -> Vec<(String, String)> {
+        g.manifest
+            .experiments
+            .iter()
+            .map(|e| (e.id.clone(), e.fingerprint.clone()))
+            .collect()
+    };
+    if let Some(g) = given.iter().find(|g| ids(g) != ids(first)) {
+        return Err(AppError::Usage(format!(
+            "shard {} in `{}` computed other experiments (or other versions of them) than shard {} in `{}`\n  hint: compute every shard from the same experiment files",
+            name(g),
+            g.dir.display(),
+            name(first),
+            first.dir.display()
+        )));
+    }
+    given.sort_by_key(|g| g.manifest.shard);
+    for w in given.windows(2) {
+        if w[0].manifest.shard == w[1].manifest.shard {
+            return Err(AppError::Usage(format!(
+                "shard {} is given twice: `{}` and `{}`\n  hint: give each shard's directory once",
+                name(&w[0]),
+                w[0].dir.display(),
+                w[1].dir.display()
+            )));
+        }
+    }
+    let missing: Vec<String> = (0..count)
+        .filter(|i| given.iter().all(|g| g.manifest.shard != *i))
+        .map(|i| format!("{i}/{count}"))
+        .collect();
+    if !missing.is_empty() {
+        return Err(AppError::Usage(format!(
+            "shard{} {} missing: the merge needs all {count} shards\n  hint: run `gearcrack run … --shard I/{count}` for the missing ones and give their directories",
+            if missing.len() > 1 { "s" } else { "" },
+            missing.join(", ")
+        )));
+    }
+    Ok(given)
+}
+
+/// Builds the full report from the parts of every shard (`gearcrack merge DIR... --out OUT`);
+/// its `results.json` is byte-identical to an unsharded run's.
+pub fn merge(dirs: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError> {
+    let start = Instant::now();
+    let given = dirs
+        .iter()
+        .map(|d| {
+            Ok(GivenShard {
+                dir: d.clone(),
+                manifest: read_manifest(d)?,
+            })
+        })
+        .collect::<Result<Vec<_>, AppError>>()?;
+    let given = check_shards(given)?;
+    let out = paths::prepare_output(&opts.out)?;
+    let sources: Vec<PathBuf> = given[0]
+        .manifest
+        .experiments
+        .iter()
+        .map(|e| e.source.clone())
+        .collect();
+    let exps = study::load_all(&sources)?;
+    let mut results = Vec::with_capacity(exps.len());
+    let mut timings = ComputeTimings::default();
+    for (k, e) in exps.iter().enumerate() {
+        let entry = &given[0].manifest.experiments[k];
+        if study::fingerprint(e) != entry.fingerprint {
+            return Err(AppError::Usage(format!(
+                "`{}` changed since the shards were computed\n  hint: compute the shards again",
+                e.source.display()
+            )));
+        }
+        let parts = given
+            .iter()
+            .map(|g| {
+                let path = g.dir.join(&g.manifest.experiments[k].part);
+                let bytes = std::fs::read(&path).map_err(|err| {
+                    AppError::Usage(format!(
+                        "cannot read the shard part `{}`: {err}",
+                        path.display()
+                    ))
+                })?;
+                let p: ShardPart = serde_json::from_slice(&bytes).map_err(|err| {
+                    AppError::Usage(format!("`{}`: not a shard part ({err})", path.display()))
+                })?;
+                if p.experiment != e.id
+                    || p.shard != g.manifest.shard
+                    || p.count != g.manifest.count
+                {
+                    return Err(AppError::Usage(format!(
+                        "`{}` is not the part of `{}` of shard {}/{}",
+                        path.display(),
+                        e.id,
+                        g.manifest.shard,
+                        g.manifest.count
+                    )));
+                }
+                Ok(p)
+            })
+            .collect::<Result<Vec<_>, AppError>>()?;
+        let t0 = Instant::now();
+        let (r, st) = study::merge(e, &parts).map_err(|err| failure(e, err))?;
+        timings.stages += st;
+        timings.experiments.push((e.id.clone(), t0.elapsed()));
+        results.push(r);
+    }
+    let results = StudyResults {
+        experiments: results,
+    };
+    let t_write = Instant::now();
+    let meta = RunMeta {
+        version: env!("CARGO_PKG_VERSION").to_string(),
+        commit: sources
+            .first()
+            .and_then(|f| f.parent())
+            .and_then(git_commit),
+        run_seconds: start.elapsed().as_secs_f64(),
+    };
+    report::write_into(&results, &meta, &out)
+        .map_err(|e| AppError::Failure(format!("{} ({})", e, opts.out.display())))?;
+    if opts.timings {
+        print_timings(&timings, Duration::ZERO, t_write.elapsed(), start.elapsed());
+    }
+    Ok(summary_of(&results, start, 0, 0, None))
 }

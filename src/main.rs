@@ -23,12 +23,25 @@ enum Command {
         experiments: PathBuf,
         #[command(flatten)]
         run: RunArgs,
+        #[command(flatten)]
+        compute: ComputeArgs,
     },
     /// Write the same report for the named experiment files only.
     Run {
         /// Experiment files.
         #[arg(required = true)]
         files: Vec<PathBuf>,
+        #[command(flatten)]
+        run: RunArgs,
+        #[command(flatten)]
+        compute: ComputeArgs,
+    },
+    /// Build the full report from the directories of every shard of a run (`run --shard I/N`);
+    /// its results.json is byte-identical to an unsharded run's.
+    Merge {
+        /// Shard directories (the --out of each `run --shard I/N`).
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
         #[command(flatten)]
         run: RunArgs,
     },
@@ -59,36 +72,79 @@ struct RunArgs {
     timings: bool,
 }
 
+/// How the cases are computed (`report` and `run`).
+#[derive(clap::Args)]
+struct ComputeArgs {
+    /// Compute only shard I of N (0 ≤ I < N) of the cases and write its part into --out, for
+    /// `gearcrack merge` (docs/cluster.md).
+    #[arg(long, value_name = "I/N", value_parser = parse_shard)]
+    shard: Option<gearcrack::study::Shard>,
+    /// Reuse the cases computed before from this cache directory, and store the new ones there.
+    #[arg(long, value_name = "DIR")]
+    cache: Option<PathBuf>,
+}
+
+/// `I/N` with 0 ≤ I < N ≤ 1 000 000.
+fn parse_shard(s: &str) -> Result<gearcrack::study::Shard, String> {
+    let bad = || format!("`{s}` is not a shard I/N with 0 ≤ I < N (e.g. 0/4 … 3/4)");
+    let (i, n) = s.split_once('/').ok_or_else(bad)?;
+    let (index, count): (usize, usize) = (
+        i.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if count == 0 || index >= count || count > 1_000_000 {
+        return Err(bad());
+    }
+    Ok(gearcrack::study::Shard { index, count })
+}
+
 impl RunArgs {
-    fn options(self) -> RunOptions {
+    fn options(self, compute: Option<ComputeArgs>) -> RunOptions {
+        let (shard, cache) = compute.map_or((None, None), |c| (c.shard, c.cache));
         RunOptions {
             out: self.out,
             jobs: self.jobs,
             force_jobs: self.force_jobs,
             timings: self.timings,
+            shard,
+            cache,
         }
     }
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    if matches!(cli.command, Command::Report { .. } | Command::Run { .. })
-        && let Err(e) = gearcrack::paths::clean_up_on_signals()
+    if matches!(
+        cli.command,
+        Command::Report { .. } | Command::Run { .. } | Command::Merge { .. }
+    ) && let Err(e) = gearcrack::paths::clean_up_on_signals()
     {
         eprintln!("error: cannot watch for signals: {e}");
         return ExitCode::from(1);
     }
     let result = match cli.command {
-        Command::Report { experiments, run } => gearcrack::experiment::discover(&experiments)
+        Command::Report {
+            experiments,
+            run,
+            compute,
+        } => gearcrack::experiment::discover(&experiments)
             .map_err(AppError::from)
             .and_then(|files| {
-                let opts = run.options();
+                let opts = run.options(Some(compute));
                 app::run(&files, &opts).map(|s| (s, opts.out))
             })
             .map(|(s, out)| print_summary(&s, &out)),
-        Command::Run { files, run } => {
-            let opts = run.options();
+        Command::Run {
+            files,
+            run,
+            compute,
+        } => {
+            let opts = run.options(Some(compute));
             app::run(&files, &opts).map(|s| print_summary(&s, &opts.out))
+        }
+        Command::Merge { dirs, run } => {
+            let opts = run.options(None);
+            app::merge(&dirs, &opts).map(|s| print_summary(&s, &opts.out))
         }
         Command::Schema => {
             println!(
@@ -141,6 +197,25 @@ fn printable(s: &str) -> String {
 }
 
 fn print_summary(s: &app::RunSummary, out: &std::path::Path) {
+    if let Some(shard) = s.shard {
+        println!(
+            "shard {}/{} written to {}: {} experiments, {} cases ({} computed) ({:.2} s)",
+            shard.index,
+            shard.count,
+            printable(&out.display().to_string()),
+            s.experiments,
+            s.cases,
+            s.cases_computed,
+            s.seconds
+        );
+        return;
+    }
+    if let Some(c) = s.cache {
+        println!(
+            "cache: {} cases reused, {} computed ({} entries rejected and recomputed)",
+            c.reused, s.cases_computed, c.rejected
+        );
+    }
     println!(
         "report written to {}: {} experiments, {} figures, {} tables; claims: {} agree, {} differ ({:.2} s)",
         printable(&out.join("index.html").display().to_string()),

@@ -32,6 +32,16 @@ pub fn figure_csv(experiment: &str, figure: &str) -> PathBuf {
         .join(format!("{figure}.csv"))
 }
 
+/// The manifest of a shard directory (`gearcrack run --shard I/N`).
+pub fn shard_manifest(root: &Path) -> PathBuf {
+    root.join("gearcrack-shard.json")
+}
+
+/// `parts/<experiment>.json`, relative to a shard directory: one experiment's part.
+pub fn shard_part(experiment: &str) -> PathBuf {
+    Path::new("parts").join(format!("{experiment}.json"))
+}
+
 /// A relative path as a URL path for links in the page (always `/`).
 pub fn href(rel: &Path) -> String {
     rel.components()
@@ -48,6 +58,23 @@ pub fn write_atomically<E: From<io::Error>>(
 ) -> Result<(), E> {
     let guard = prepare_output(out).map_err(|e| io::Error::other(e.to_string()))?;
     guard.write(fill)
+}
+
+/// Writes one file atomically: into `.NAME.tmp-PID` beside it, then renamed over it, so that a
+/// reader sees the old or the new content, never a part (cache entries, shard parts).
+pub fn write_file_atomically(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    let name = path
+        .file_name()
+        .ok_or_else(|| io::Error::other(format!("`{}` names no file", path.display())))?;
+    let mut tmp_name = std::ffi::OsString::from(".");
+    tmp_name.push(name);
+    tmp_name.push(format!(".tmp-{}", std::process::id()));
+    let tmp = path.with_file_name(tmp_name);
+    std::fs::write(&tmp, bytes)
+        .and_then(|()| std::fs::rename(&tmp, path))
+        .inspect_err(|_| {
+            let _ = std::fs::remove_file(&tmp);
+        })
 }
 
 #[cfg(test)]

@@ -146,7 +146,7 @@ pub fn residual_paper(
 }
 
 /// The noisy signals of one case of the study (docs/model.md §4.8).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct NoisyCase {
     /// x_case + n₁: the noisy original signal.
     pub original: Vec<f64>,

@@ -15,7 +15,7 @@ use std::sync::Arc;
 
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlannerScalar};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Why a spectrum could not be computed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -156,7 +156,7 @@ fn bin_frequency(k: usize, n: usize, fs: f64) -> f64 {
 }
 
 /// A single-sided amplitude spectrum: `amplitude[k]` at frequency k·fs/N, k = 0 … ⌊N/2⌋.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Spectrum {
     /// Record length N.
     pub n: usize,

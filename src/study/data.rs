@@ -4,6 +4,7 @@
 //! keep their signals ([`Needs::kept`]), so that memory does not grow with the number of cases
 //! beyond the summaries. Outputs and claims only read from here.
 
+use super::cache::{CaseCache, CaseKeys};
 use super::error::StudyError;
 use super::metric::{Metric, MetricSource, ScalarMetric, SignalKind};
 use super::needs::Needs;
@@ -242,6 +243,8 @@ pub struct StudyData<'a> {
     pub peak_bands: Vec<[f64; 2]>,
     /// Simulations run (distinct crack states simulated, healthy references included).
     pub simulations: usize,
+    /// Cases analysed here (not taken from the cache).
+    pub computed: usize,
     pub cpu: StageCpu,
     /// Contact analyses by steps per revolution, in the order asked (paper Fig. 4).
     pub contacts: Vec<(u32, ContactAnalysis)>,
@@ -261,6 +264,7 @@ impl<'a> StudyData<'a> {
             kept: HashMap::new(),
             peak_bands: needs.peak_bands.clone(),
             simulations: 0,
+            computed: 0,
             cpu: StageCpu::default(),
             contacts: Vec::new(),
             ratio_studies: Vec::new(),
@@ -311,18 +315,58 @@ impl<'a> StudyData<'a> {
     /// states are simulated [`dynamics::LANES`] at a time in SIMD lanes
     /// ([`dynamics::simulate_batch`]), the batches in parallel, and each case is reduced to its
     /// [`CaseSummary`] as soon as its state is simulated; only the cases of [`Needs::kept`] keep
-    /// their signals. The healthy case of every sweep is simulated first (by every shard): its
-    /// signal is the noise reference of the sweep's residuals. `tick` is called after each
-    /// simulation.
+    /// their signals. The healthy case of every sweep with a case to compute is simulated first
+    /// (by every shard): its signal is the noise reference of the sweep's residuals. A case found
+    /// in `cache` is not computed (unless a figure draws its signals); every computed case is
+    /// stored there. `tick` is called after each case.
     pub fn run_cases(
         &mut self,
         needs: &Needs,
         shard: Shard,
+        cache: Option<&CaseCache>,
         tick: &(dyn Fn() + Sync),
     ) -> Result<(), StudyError> {
         let exp = self.exp;
         let states = DistinctStates::of(exp);
         let users = states.users();
+        let mut summaries: Vec<Vec<Option<CaseSummary>>> = exp
+            .sweeps
+            .iter()
+            .map(|sw| vec![None; sw.cases.len()])
+            .collect();
+        // what the cache holds; the states and sweep references still to compute
+        let keys = cache.map(|_| CaseKeys::new(exp, needs));
+        let mut todo = vec![false; states.first.len()];
+        let mut need_ref = vec![false; exp.sweeps.len()];
+        for (state, list) in users.iter().enumerate() {
+            if !shard.owns(state) {
+                continue;
+            }
+            for &(s, c) in list {
+                let hit = match (cache, &keys) {
+                    (Some(cache), Some(k)) if needs.keeps(s, c).is_none() => {
+                        cache.get(&k.key(s, c))
+                    }
+                    _ => None,
+                };
+                match hit {
+                    Some(summary) => {
+                        summaries[s][c] = Some(summary);
+                        tick();
+                    }
+                    None => {
+                        todo[state] = true;
+                        need_ref[s] = true;
+                    }
+                }
+            }
+        }
+        if !todo.contains(&true) {
+            // everything from the cache, or a shard without cases
+            self.summaries = summaries;
+            return Ok(());
+        }
+        let missing = |s: usize, c: usize| summaries[s][c].is_none();
         // pair tables of the healthy teeth shared by every batch
         let mut base_cache = PairTableCache::new();
         if self.stiffness.is_empty() {
@@ -336,10 +380,13 @@ impl<'a> StudyData<'a> {
             )?;
         }
         // the healthy references, then every sweep's reference case
-        let mut healthy_states: Vec<usize> = states.index.iter().map(|row| row[0]).collect();
+        let mut healthy_states: Vec<usize> = (0..exp.sweeps.len())
+            .filter(|&s| need_ref[s])
+            .map(|s| states.index[s][0])
+            .collect();
         healthy_states.sort_unstable();
         healthy_states.dedup();
-        let simulated = self.simulate_states(&healthy_states, &states, &base_cache, tick)?;
+        let simulated = self.simulate_states(&healthy_states, &states, &base_cache)?;
         let n = simulated.first().map_or(0, |s| s.clean.len());
         let analyzer = SpectrumAnalyzer::new(n, exp.simulation.sample_rate)
             .map_err(|e| StudyError::Signal(e.to_string()))?;
@@ -351,23 +398,35 @@ impl<'a> StudyData<'a> {
             cpu: &self.cpu,
         };
         let snr = cx.snr();
-        let mut refs = Vec::with_capacity(exp.sweeps.len());
+        let mut refs: Vec<Option<SweepRef>> = Vec::with_capacity(exp.sweeps.len());
         let mut outs = Vec::new();
         let mut bufs = Buffers::default();
         for (s, row) in states.index.iter().enumerate() {
-            let k = healthy_states.binary_search(&row[0]).unwrap_or(0);
+            if !need_ref[s] {
+                refs.push(None);
+                continue;
+            }
+            let k = healthy_states
+                .binary_search(&row[0])
+                .map_err(|_| StudyError::Internal("healthy reference not simulated".into()))?;
             let healthy = noise::HealthySignal::new(&simulated[k].clean, snr)
                 .map_err(|e| StudyError::Signal(e.to_string()))?;
             let (out, rms) = cx.case(s, 0, &simulated[k], &healthy, None, &mut bufs)?;
-            refs.push(SweepRef {
+            refs.push(Some(SweepRef {
                 healthy,
                 rms_original: rms[0],
                 rms_residual: rms[1],
-            });
-            if shard.owns(row[0]) {
+            }));
+            if shard.owns(row[0]) && missing(s, 0) {
+                tick();
                 outs.push(out);
             }
         }
+        let reference = |s: usize| {
+            refs[s]
+                .as_ref()
+                .ok_or_else(|| StudyError::Internal("sweep reference not computed".into()))
+        };
         // the other cases of the healthy states
         for (k, &state) in healthy_states.iter().enumerate() {
             if !shard.owns(state) {
@@ -375,28 +434,32 @@ impl<'a> StudyData<'a> {
             }
             let more: Vec<CaseOut> = users[state]
                 .par_iter()
-                .filter(|&&(_, c)| c > 0)
+                .filter(|&&(s, c)| c > 0 && missing(s, c))
                 .map_init(Buffers::default, |b, &(s, c)| {
-                    cx.case(s, c, &simulated[k], &refs[s].healthy, Some(&refs[s]), b)
-                        .map(|o| o.0)
+                    let r = reference(s)?;
+                    let out = cx.case(s, c, &simulated[k], &r.healthy, Some(r), b)?.0;
+                    tick();
+                    Ok(out)
                 })
-                .collect::<Result<_, _>>()?;
+                .collect::<Result<_, StudyError>>()?;
             outs.extend(more);
         }
         // every other state, streamed in batches
         let rest: Vec<usize> = (0..states.first.len())
-            .filter(|i| shard.owns(*i) && healthy_states.binary_search(i).is_err())
+            .filter(|&i| todo[i] && shard.owns(i) && healthy_states.binary_search(&i).is_err())
             .collect();
         let batches: Vec<Vec<CaseOut>> = rest
             .par_chunks(dynamics::LANES)
             .map_init(
                 Buffers::default,
                 |b, chunk| -> Result<Vec<CaseOut>, StudyError> {
-                    let sims = self.simulate_states(chunk, &states, &base_cache, tick)?;
+                    let sims = self.simulate_states(chunk, &states, &base_cache)?;
                     let mut out = Vec::new();
                     for (&state, sim) in chunk.iter().zip(&sims) {
-                        for &(s, c) in &users[state] {
-                            out.push(cx.case(s, c, sim, &refs[s].healthy, Some(&refs[s]), b)?.0);
+                        for &(s, c) in users[state].iter().filter(|&&(s, c)| missing(s, c)) {
+                            let r = reference(s)?;
+                            out.push(cx.case(s, c, sim, &r.healthy, Some(r), b)?.0);
+                            tick();
                         }
                     }
                     Ok(out)
@@ -404,13 +467,12 @@ impl<'a> StudyData<'a> {
             )
             .collect::<Result<_, _>>()?;
         self.simulations += healthy_states.len() + rest.len();
-        let mut summaries: Vec<Vec<Option<CaseSummary>>> = exp
-            .sweeps
-            .iter()
-            .map(|sw| vec![None; sw.cases.len()])
-            .collect();
         for o in outs.into_iter().chain(batches.into_iter().flatten()) {
+            if let (Some(cache), Some(k)) = (cache, &keys) {
+                cache.put(&k.key(o.sweep, o.case), &o.summary);
+            }
             summaries[o.sweep][o.case] = Some(o.summary);
+            self.computed += 1;
             if let Some(k) = o.kept {
                 self.kept.insert((o.sweep, o.case), k);
             }
@@ -426,13 +488,12 @@ impl<'a> StudyData<'a> {
         chunk: &[usize],
         states: &DistinctStates,
         base_cache: &PairTableCache,
-        tick: &(dyn Fn() + Sync),
     ) -> Result<Vec<Simulated>, StudyError> {
         let exp = self.exp;
         if chunk.len() > dynamics::LANES {
             return chunk
                 .par_chunks(dynamics::LANES)
-                .map(|c| self.simulate_states(c, states, base_cache, tick))
+                .map(|c| self.simulate_states(c, states, base_cache))
                 .collect::<Result<Vec<_>, _>>()
                 .map(|v| v.into_iter().flatten().collect());
         }
@@ -472,7 +533,6 @@ impl<'a> StudyData<'a> {
             })
             .collect();
         let out = dynamics::simulate_batch(&cases);
-        chunk.iter().for_each(|_| tick());
         let sims = out
             .into_iter()
             .zip(chunk)

@@ -3,6 +3,7 @@
 //! [`data`]), then the figures, tables and claims as plain results, built from the analysed data
 //! only. Measurement (physics), analysis (here) and reporting (`report`) stay apart.
 
+mod cache;
 mod claims;
 mod data;
 mod error;
@@ -11,8 +12,12 @@ mod needs;
 mod outputs;
 mod plan;
 mod preflight;
+mod shard;
 
+pub use cache::{CacheError, CacheStats, CaseCache};
+pub use data::Shard;
 pub use error::StudyError;
+pub use shard::{ShardPart, fingerprint};
 
 use crate::experiment::{self, Experiment, InputError};
 use crate::format;
@@ -36,6 +41,9 @@ pub struct Timings {
     pub signals: Duration,
     pub outputs: Duration,
     pub claims: Duration,
+    /// Cases analysed (not taken from the cache) and simulations run.
+    pub cases_computed: usize,
+    pub simulations: usize,
 }
 
 impl std::ops::AddAssign for Timings {
@@ -45,6 +53,8 @@ impl std::ops::AddAssign for Timings {
         self.signals += o.signals;
         self.outputs += o.outputs;
         self.claims += o.claims;
+        self.cases_computed += o.cases_computed;
+        self.simulations += o.simulations;
     }
 }
 
@@ -88,42 +98,127 @@ pub fn check_all(paths: &[PathBuf]) -> Result<Vec<(Experiment, Vec<String>)>, In
         .collect()
 }
 
-/// Number of simulations an experiment runs (one per distinct crack state), for progress bars.
-pub fn simulation_count(exp: &Experiment) -> usize {
+/// Number of cases whose signals a shard of an experiment analyses (those of the crack states
+/// it owns), for progress bars.
+pub fn case_count(exp: &Experiment, shard: Shard) -> usize {
     match Plan::new(exp) {
-        Ok(p) if p.needs.dynamics => data::DistinctStates::of(exp).first.len(),
+        Ok(p) if p.needs.dynamics => {
+            let states = data::DistinctStates::of(exp);
+            states
+                .users()
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| shard.owns(*i))
+                .map(|(_, u)| u.len())
+                .sum()
+        }
         _ => 0,
     }
 }
 
-/// Computes an experiment; `tick` is called once per finished simulation.
+/// How an experiment's cases are computed.
+#[derive(Clone, Copy)]
+pub struct Compute<'a> {
+    /// The share of the cases to compute ([`Shard::ALL`] for a whole run).
+    pub shard: Shard,
+    pub cache: Option<&'a CaseCache>,
+    /// Called once per case (computed or taken from the cache).
+    pub tick: &'a (dyn Fn() + Sync),
+}
+
+/// Computes an experiment; `tick` is called once per analysed case.
 pub fn run(
     exp: &Experiment,
     tick: &(dyn Fn() + Sync),
 ) -> Result<(ExperimentResult, Timings), StudyError> {
+    run_with(
+        exp,
+        Compute {
+            shard: Shard::ALL,
+            cache: None,
+            tick,
+        },
+    )
+}
+
+/// Computes an experiment, its cases through the cache when one is given.
+pub fn run_with(exp: &Experiment, cx: Compute) -> Result<(ExperimentResult, Timings), StudyError> {
+    if cx.shard != Shard::ALL {
+        return Err(StudyError::Internal("a sharded run writes parts".into()));
+    }
     let plan = Plan::new(exp)?;
+    let (data, t) = analyse(exp, &plan, cx)?;
+    finish(&plan, &data, t)
+}
+
+/// Computes one shard's part of an experiment: the cases of the crack states it owns.
+pub fn run_shard(exp: &Experiment, cx: Compute) -> Result<(ShardPart, Timings), StudyError> {
+    let plan = Plan::new(exp)?;
+    let (data, t) = analyse(exp, &plan, cx)?;
+    Ok((ShardPart::of(exp, &data, cx.shard), t))
+}
+
+/// Builds an experiment's results from the parts of all its shards (the same numbers as an
+/// unsharded run).
+pub fn merge(
+    exp: &Experiment,
+    parts: &[ShardPart],
+) -> Result<(ExperimentResult, Timings), StudyError> {
+    let plan = Plan::new(exp)?;
+    let start = Instant::now();
+    let mut data = StudyData::new(exp, &plan.needs)?;
+    let mut t = Timings {
+        stiffness: start.elapsed(),
+        ..Timings::default()
+    };
+    if plan.needs.dynamics {
+        let start = Instant::now();
+        shard::fill(&mut data, parts)?;
+        t.signals = start.elapsed();
+    }
+    finish(&plan, &data, t)
+}
+
+/// The analysis stage: stiffness and contact analyses, then every case of the shard.
+fn analyse<'a>(
+    exp: &'a Experiment,
+    plan: &Plan,
+    cx: Compute,
+) -> Result<(StudyData<'a>, Timings), StudyError> {
     let mut t = Timings::default();
     let start = Instant::now();
     let mut data = StudyData::new(exp, &plan.needs)?;
     t.stiffness = start.elapsed();
     if plan.needs.dynamics {
-        data.run_cases(&plan.needs, data::Shard::ALL, tick)?;
+        data.run_cases(&plan.needs, cx.shard, cx.cache, cx.tick)?;
         t.dynamics = data.cpu.dynamics();
         t.signals = data.cpu.signals();
+        t.cases_computed = data.computed;
+        t.simulations = data.simulations;
     }
+    Ok((data, t))
+}
+
+/// The outputs and claims of analysed data, as the experiment's results.
+fn finish(
+    plan: &Plan,
+    data: &StudyData,
+    mut t: Timings,
+) -> Result<(ExperimentResult, Timings), StudyError> {
+    let exp = data.exp;
     // the outputs' own analysis steps, then the builds, which only read
     let start = Instant::now();
     let analysed = plan
         .outputs
         .iter()
-        .map(|o| o.analyse(&data))
+        .map(|o| o.analyse(data))
         .collect::<Result<Vec<_>, _>>()?;
     t.signals += start.elapsed();
     let start = Instant::now();
     let mut figures = Vec::new();
     let mut tables = Vec::new();
     for (o, a) in plan.outputs.iter().zip(analysed) {
-        let b = o.build(&data, a)?;
+        let b = o.build(data, a)?;
         figures.extend(b.figures);
         tables.extend(b.tables);
     }
@@ -132,7 +227,7 @@ pub fn run(
     let claims = plan
         .claims
         .iter()
-        .map(|c| claims::evaluate(c, &data))
+        .map(|c| claims::evaluate(c, data))
         .collect();
     t.claims = start.elapsed();
     let result = ExperimentResult {
@@ -154,7 +249,7 @@ pub fn run(
             })
             .collect(),
         assumptions: assumptions(exp),
-        flags: flags(&data, &plan.warnings),
+        flags: flags(data, &plan.warnings),
         figures,
         tables,
         claims,
