@@ -6,7 +6,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use gearcrack::signal::indicators::{Indicator, indicators, percent_change, reference_indicators};
+use gearcrack::signal::indicators::{Indicator, indicators, reference_indicators};
 use gearcrack::signal::noise::{
     HealthySignal, NoiseSource, noisy_case, noisy_case_into, remove_mean,
 };
@@ -67,8 +67,10 @@ fn bench(c: &mut Criterion) {
     let s = analyzer.amplitude(&noisy).unwrap();
     c.bench_function("peaks_4_5khz_and_top10_and_band_peak", |b| {
         b.iter(|| {
-            let n = s.count_peaks(4000.0, 5000.0, MinProminence::RelativeToBandMax(0.1));
-            let top = s.top_peaks(9500.0, 13_000.0, 10, MinProminence::Absolute(0.0));
+            let n = s
+                .harmonic_peaks(40.0, 4000.0, 5000.0, MinProminence::RelativeToBandMax(0.1))
+                .len();
+            let top = s.peaks(9500.0, 13_000.0, MinProminence::Absolute(0.0));
             let p = s.band_peak(0.0, 20_000.0);
             (n, top, p)
         })
@@ -90,9 +92,11 @@ fn bench(c: &mut Criterion) {
                 let so = analyzer.amplitude(&nc.original).unwrap();
                 let sr = analyzer.amplitude(&nc.residual).unwrap();
                 let peak = sr.band_peak(0.0, 20_000.0).unwrap();
-                let count = sr.count_peaks(4000.0, 5000.0, MinProminence::RelativeToBandMax(0.1));
-                let top = sr.top_peaks(9500.0, 13_000.0, 10, MinProminence::Absolute(0.0));
-                acc += percent_change(Indicator::Thikat.get(&ir), ref_res.thikat).unwrap_or(0.0)
+                let count = sr
+                    .harmonic_peaks(40.0, 4000.0, 5000.0, MinProminence::RelativeToBandMax(0.1))
+                    .len();
+                let top = sr.peaks(9500.0, 13_000.0, MinProminence::Absolute(0.0));
+                acc += 100.0 * (Indicator::Thikat.get(&ir) - ref_res.thikat) / ref_res.thikat
                     + Indicator::Ku.get(&io)
                     + so.amplitude[50]
                     + peak.amplitude
@@ -130,9 +134,11 @@ fn bench(c: &mut Criterion) {
                     .amplitude_into(&residual, &mut fft, &mut sr.amplitude)
                     .unwrap();
                 let peak = sr.band_peak(0.0, 20_000.0).unwrap();
-                let count = sr.count_peaks(4000.0, 5000.0, MinProminence::RelativeToBandMax(0.1));
-                let top = sr.top_peaks(9500.0, 13_000.0, 10, MinProminence::Absolute(0.0));
-                acc += percent_change(Indicator::Thikat.get(&ir), ref_res.thikat).unwrap_or(0.0)
+                let count = sr
+                    .harmonic_peaks(40.0, 4000.0, 5000.0, MinProminence::RelativeToBandMax(0.1))
+                    .len();
+                let top = sr.peaks(9500.0, 13_000.0, MinProminence::Absolute(0.0));
+                acc += 100.0 * (Indicator::Thikat.get(&ir) - ref_res.thikat) / ref_res.thikat
                     + Indicator::Ku.get(&io)
                     + so[50]
                     + peak.amplitude

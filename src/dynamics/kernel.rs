@@ -12,7 +12,7 @@
 //! compare this kernel with the full twelve-state right-hand side [`super::model::Lumped::rhs`].
 
 use super::model::{Excitation, Lumped};
-use super::rk4::rk4_step;
+use super::rk4::{Real, integrate};
 use std::ops::{Add, Mul, Sub};
 
 /// Number of states of the (y1, y2, q) subsystem: (y1, y2, q, ẏ1, ẏ2, q̇).
@@ -23,21 +23,6 @@ const Q: usize = 2;
 const VY1: usize = 3;
 const VY2: usize = 4;
 const VQ: usize = 5;
-
-/// The arithmetic the kernel needs: one number, or several independent ones in lanes.
-pub(crate) trait Real:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self>
-{
-    /// The value `v` (in every lane).
-    fn splat(v: f64) -> Self;
-}
-
-impl Real for f64 {
-    #[inline(always)]
-    fn splat(v: f64) -> f64 {
-        v
-    }
-}
 
 /// `L` independent numbers operated on lane by lane (each lane sees the scalar operation, so a
 /// lane's result is bit-identical to the scalar computation); laid out so that the compiler
@@ -270,47 +255,6 @@ fn rhs<T: Real, F: Forcing<T>>(c: &Coeffs<T>, z: &[T; REDUCED], e: &F) -> [T; RE
     let ay2 = (c.neg_kb * y2 - c.cb * vy2 - fm) * c.inv_m2; // (18) corrected
     let aq = e.drive(c, fm) - c.cq * fm;
     [vy1, vy2, vq, ay1, ay2, aq]
-}
-
-/// Integrates `samples` samples (`samples − 1` RK4 steps of `h`) over the periodic excitation
-/// `table` (entry j at half step j of a revolution, docs/model.md §4.7) from `z0` at sample 0;
-/// calls `record(k, z_k, table entry of sample k)` at every sample k.
-#[inline(always)]
-pub(crate) fn integrate<T: Real, E, const D: usize>(
-    table: &[E],
-    samples: usize,
-    h: f64,
-    z0: [T; D],
-    rhs: impl Fn(&[T; D], &E) -> [T; D],
-    mut record: impl FnMut(usize, &[T; D], &E),
-) {
-    let len = table.len();
-    let mut z = z0;
-    let mut j = 0usize; // half-step index of the current sample, always even, < len
-    for k in 0..samples {
-        let e0 = &table[j];
-        record(k, &z, e0);
-        if k + 1 == samples {
-            break;
-        }
-        let e1 = &table[j + 1];
-        let j2 = if j + 2 == len { 0 } else { j + 2 };
-        let e2 = &table[j2];
-        z = rk4_step(
-            &z,
-            h,
-            #[inline(always)]
-            |stage, y| {
-                let e = match stage {
-                    0 => e0,
-                    1 => e1,
-                    _ => e2,
-                };
-                rhs(y, e)
-            },
-        );
-        j = j2;
-    }
 }
 
 /// What a run of the kernel records of one case: y1 and F_m at the kept samples, the extremes

@@ -516,7 +516,7 @@ impl ExcitationTable {
         rhs: impl Fn(&[f64; D], &Excitation) -> [f64; D],
         record: impl FnMut(usize, &[f64; D], &Excitation),
     ) {
-        super::kernel::integrate(&self.half_steps, samples, h, z0, rhs, record)
+        super::rk4::integrate(&self.half_steps, samples, h, z0, rhs, record)
     }
 }
 

@@ -1,6 +1,22 @@
 //! Fixed-step classical fourth-order Runge–Kutta ("ODE4", docs/model.md §4.7).
 
-use super::kernel::Real;
+use std::ops::{Add, Mul, Sub};
+
+/// The arithmetic an RK4 step needs: one number, or several independent ones in SIMD lanes
+/// (the kernel's `Lanes`).
+pub(crate) trait Real:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self>
+{
+    /// The value `v` (in every lane).
+    fn splat(v: f64) -> Self;
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn splat(v: f64) -> f64 {
+        v
+    }
+}
 
 /// Stage instants of one RK4 step, in half steps after the step's start: t, t + Δt/2, t + Δt.
 pub(crate) const STAGE_START: usize = 0;
@@ -51,6 +67,47 @@ pub(crate) fn amplification(re: f64, im: f64) -> f64 {
         (a, b) = (1.0 + a * zr - b * zi, a * zi + b * zr);
     }
     a.hypot(b)
+}
+
+/// Integrates `samples` samples (`samples − 1` RK4 steps of `h`) over the periodic excitation
+/// `table` (entry j at half step j of a revolution, docs/model.md §4.7) from `z0` at sample 0;
+/// calls `record(k, z_k, table entry of sample k)` at every sample k.
+#[inline(always)]
+pub(crate) fn integrate<T: Real, E, const D: usize>(
+    table: &[E],
+    samples: usize,
+    h: f64,
+    z0: [T; D],
+    rhs: impl Fn(&[T; D], &E) -> [T; D],
+    mut record: impl FnMut(usize, &[T; D], &E),
+) {
+    let len = table.len();
+    let mut z = z0;
+    let mut j = 0usize; // half-step index of the current sample, always even, < len
+    for k in 0..samples {
+        let e0 = &table[j];
+        record(k, &z, e0);
+        if k + 1 == samples {
+            break;
+        }
+        let e1 = &table[j + 1];
+        let j2 = if j + 2 == len { 0 } else { j + 2 };
+        let e2 = &table[j2];
+        z = rk4_step(
+            &z,
+            h,
+            #[inline(always)]
+            |stage, y| {
+                let e = match stage {
+                    0 => e0,
+                    1 => e1,
+                    _ => e2,
+                };
+                rhs(y, e)
+            },
+        );
+        j = j2;
+    }
 }
 
 #[cfg(test)]

@@ -283,6 +283,7 @@ fn amplitudes_from_spectrum(spec: &[Complex<f64>]) -> Vec<f64> {
 /// Single-sided amplitude spectrum of one revolution, bin k = shaft order k, k = 0…N/2:
 /// A_k = 2|X_k|/N (A_0 and, for even N, A_{N/2} with factor 1), so a cosine of amplitude a on
 /// order k gives A_k = a (docs/model.md §5.2 scaling).
+#[cfg(test)]
 pub fn order_amplitudes(tsa: &[f64]) -> Vec<f64> {
     if tsa.is_empty() {
         return Vec::new();
@@ -293,6 +294,7 @@ pub fn order_amplitudes(tsa: &[f64]) -> Vec<f64> {
 /// Hilbert envelope |x + iH[x]| through the FFT analytic signal (weights 1 at DC, 2 on positive
 /// frequencies, 1 at Nyquist for even N, 0 on negative frequencies; as MATLAB `hilbert`).
 /// An empty input gives an empty output.
+#[cfg(test)]
 pub fn hilbert_envelope(x: &[f64]) -> Vec<f64> {
     let n = x.len();
     if n == 0 {
@@ -369,11 +371,13 @@ pub fn analyse_tsa(tsa: &[f64], cfg: &ConditionConfig) -> Result<RecordAnalysis,
 }
 
 /// [`tsa`] of a record (whole revolutions of `cfg.samples_per_rev`) followed by [`analyse_tsa`].
+#[cfg(test)]
 pub fn analyse_record(x: &[f64], cfg: &ConditionConfig) -> Result<RecordAnalysis, ConditionError> {
     analyse_tsa(&tsa(x, cfg.samples_per_rev)?, cfg)
 }
 
 /// Regular, CI-residual and difference signals of one TSA revolution (docs/model.md §5.3).
+#[cfg(test)]
 pub fn order_signals(tsa: &[f64], cfg: &ConditionConfig) -> Result<OrderSignals, ConditionError> {
     Ok(analyse_tsa(tsa, cfg)?.signals)
 }

@@ -132,16 +132,19 @@ pub fn thikat(ku: f64, cf: f64, peak: f64, rms: f64, rms_healthy: f64) -> f64 {
 /// Percentage change 100 (I − I_h)/I_h relative to the healthy value of the same signal type
 /// (docs/model.md §5.1; paper Figs. 23, 24, 27, 28, 31, 32). `None` when `healthy` is 0 or either value is
 /// not finite.
+#[cfg(test)]
 pub fn percent_change(value: f64, healthy: f64) -> Option<f64> {
     finite_ratio(value - healthy, healthy).map(|r| 100.0 * r)
 }
 
 /// Normalised value I / I_h (docs/model.md §5.1; paper Figs. 25, 26). `None` when `healthy` is 0 or
 /// either value is not finite.
+#[cfg(test)]
 pub fn normalised(value: f64, healthy: f64) -> Option<f64> {
     finite_ratio(value, healthy)
 }
 
+#[cfg(test)]
 fn finite_ratio(num: f64, den: f64) -> Option<f64> {
     let r = num / den;
     (num.is_finite() && den.is_finite() && den != 0.0 && r.is_finite()).then_some(r)

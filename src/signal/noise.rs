@@ -112,6 +112,7 @@ impl NoiseSource {
     }
 
     /// The next `n` samples of white Gaussian noise with standard deviation `sigma`.
+    #[cfg(test)]
     pub fn gaussian(&mut self, n: usize, sigma: f64) -> Vec<f64> {
         (0..n).map(|_| sigma * self.standard_normal()).collect()
     }

@@ -305,6 +305,7 @@ impl Spectrum {
     }
 
     /// Number of [`peaks`](Spectrum::peaks) in [f_lo, f_hi] (paper Figs. 42, 44: 4–5 kHz).
+    #[cfg(test)]
     pub fn count_peaks(&self, f_lo: f64, f_hi: f64, min_prominence: MinProminence) -> usize {
         self.peaks(f_lo, f_hi, min_prominence).len()
     }
@@ -312,6 +313,7 @@ impl Spectrum {
     /// The `k` largest [`peaks`](Spectrum::peaks) in [f_lo, f_hi], by decreasing amplitude (ties:
     /// lower frequency first), e.g. the labelled zoom of paper Fig. 39 with
     /// [`SpectralPeak::harmonic`] of the 40 Hz shaft frequency.
+    #[cfg(test)]
     pub fn top_peaks(
         &self,
         f_lo: f64,
