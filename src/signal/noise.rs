@@ -112,6 +112,7 @@ impl NoiseSource {
     }
 
     /// The next `n` samples of white Gaussian noise with standard deviation `sigma`.
+    #[cfg(test)]
     pub fn gaussian(&mut self, n: usize, sigma: f64) -> Vec<f64> {
         (0..n).map(|_| sigma * self.standard_normal()).collect()
     }
@@ -146,7 +147,7 @@ pub fn residual_paper(
 }
 
 /// The noisy signals of one case of the study (docs/model.md §4.8).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct NoisyCase {
     /// x_case + n₁: the noisy original signal.
     pub original: Vec<f64>,
