@@ -193,6 +193,28 @@ pub enum AngleRatio {
     Polar,
 }
 
+/// Where the single-tooth stiffness of the mesh-stiffness chain comes from (docs/model.md §3.5)
+/// (a decision).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum StiffnessMethod {
+    /// Bending, shear, axial and fillet-foundation energies (docs/model.md §2).
+    PotentialEnergy,
+    /// The 2-D finite-element K_i (centre-line deflection) at the nine angle-ratio positions,
+    /// fitted by a sixth-degree polynomial as the paper did (paper §3, Table 3), Hertz constant.
+    FiniteElement,
+}
+
+/// How the finite-element model represents the crack (docs/model.md §3.5) (a decision).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum FeCrack {
+    /// A traction-free slit: duplicated nodes along the path.
+    Slit,
+    /// A notch of the paper's 0.01 mm thickness along the same path.
+    Notch,
+}
+
 /// Initial conditions of the integration (docs/model.md §4.7) (a decision).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
@@ -214,6 +236,8 @@ pub struct ModelOptions {
     pub friction_load: FrictionLoad,
     pub angle_ratio: AngleRatio,
     pub initial_conditions: InitialConditions,
+    pub stiffness_method: StiffnessMethod,
+    pub fe_crack: FeCrack,
 }
 
 /// Time integration and signal settings (docs/model.md §4.7, §4.8).

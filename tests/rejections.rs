@@ -508,6 +508,18 @@ fn cases() -> Vec<(&'static str, String, &'static str, &'static str)> {
             "[0, 1]",
         ),
         (
+            "unknown stiffness method",
+            params(&format!("model:\n  stiffness_method: finite_elements{r}\n")),
+            "model.stiffness_method",
+            "potential_energy, finite_element",
+        ),
+        (
+            "unknown FE crack",
+            params(&format!("model:\n  fe_crack: gap{r}\n")),
+            "model.fe_crack",
+            "slit, notch",
+        ),
+        (
             "unknown root fillet",
             params(&format!("model:\n  root_fillet: elliptic{r}\n")),
             "model.root_fillet",

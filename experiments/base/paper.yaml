@@ -58,6 +58,8 @@ model:                           # the decisions the paper leaves open (docs/mod
   friction_load: static          # static (eq. (8): μ·LSR·F_N) | dynamic (μ·LSR·F_m), docs/model.md P2
   angle_ratio: roll              # roll | polar, the AR of Fig. 11, docs/model.md §2.8
   initial_conditions: zero       # zero | static, docs/model.md §4.7
+  stiffness_method: potential_energy # potential_energy | finite_element (paper §3's route by FE), docs/model.md §3.5
+  fe_crack: slit                 # slit | notch (0.01 mm), the crack in the FE model, docs/model.md §3.5
 
 analysis:                        # docs/model.md §5.2–5.3
   spectrum_band_khz: [0.0, 20.0] # band of "the peak of the spectrum"

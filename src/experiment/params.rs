@@ -6,8 +6,8 @@ use super::locator::Locator;
 use super::raw::*;
 use super::types::*;
 use crate::params::{
-    CrackPathParams, GearParams, ISO53_RACK_TIP_RADIUS_COEFFICIENT, ModelOptions, OperatingParams,
-    PairParams, RootFillet, SimulationParams,
+    CrackPathParams, FeCrack, GearParams, ISO53_RACK_TIP_RADIUS_COEFFICIENT, ModelOptions,
+    OperatingParams, PairParams, RootFillet, SimulationParams, StiffnessMethod,
 };
 use crate::units;
 
@@ -292,6 +292,10 @@ fn convert_model(ctx: &Locator, m: RawModel) -> Result<ModelOptions, InputError>
         friction_load: ctx.req(m.friction_load, &f("friction_load"))?,
         angle_ratio: ctx.req(m.angle_ratio, &f("angle_ratio"))?,
         initial_conditions: ctx.req(m.initial_conditions, &f("initial_conditions"))?,
+        stiffness_method: m
+            .stiffness_method
+            .unwrap_or(StiffnessMethod::PotentialEnergy),
+        fe_crack: m.fe_crack.unwrap_or(FeCrack::Slit),
     })
 }
 

@@ -2,8 +2,8 @@
 //! experiment can override its base file field by field. Unknown fields are rejected by serde.
 
 use crate::params::{
-    AngleRatio, CrackModel, CrackOrientation, Elasticity, FrictionLoad, InitialConditions,
-    RootAngle, RootFillet, UncutSections,
+    AngleRatio, CrackModel, CrackOrientation, Elasticity, FeCrack, FrictionLoad, InitialConditions,
+    RootAngle, RootFillet, StiffnessMethod, UncutSections,
 };
 use serde::{Deserialize, Serialize};
 
@@ -61,7 +61,9 @@ leaf!(
     FrictionLoad,
     AngleRatio,
     InitialConditions,
-    RootFillet
+    RootFillet,
+    StiffnessMethod,
+    FeCrack
 );
 
 macro_rules! section_leaf {
@@ -143,6 +145,8 @@ section! {
         friction_load: FrictionLoad,
         angle_ratio: AngleRatio,
         initial_conditions: InitialConditions,
+        stiffness_method: StiffnessMethod,
+        fe_crack: FeCrack,
     }
 }
 

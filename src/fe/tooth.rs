@@ -19,9 +19,11 @@ use super::mesh::{self, Domain, Mesh, RefineOptions, graded_polyline, polyline_d
 use super::solve::{Factorised, add_edge_loads};
 use crate::crack::CrackPath;
 use crate::geometry::{ToothGeometry, ToothOutline};
-use crate::params::{CrackPathParams, PairParams};
-use crate::stiffness::StiffnessModel;
+use crate::params::{CrackPathParams, FeCrack, PairParams};
+use crate::stiffness::{FittedTeeth, Gear, StiffnessModel, ToothFit};
+use rayon::prelude::*;
 use std::f64::consts::TAU;
+use std::sync::Arc;
 
 /// Element sizes of the graded mesh (m). The size at a point is the smallest of the feature
 /// sizes grown linearly with the distance from their feature, capped by the coarse sizes.
@@ -389,11 +391,103 @@ fn outer_loop(
     outer
 }
 
+/// Thickness of the notch crack model (m): the paper's 0.01 mm (paper §3).
+pub const NOTCH_WIDTH: f64 = 0.01e-3;
+
+fn unit(v: [f64; 2]) -> [f64; 2] {
+    let l = v[0].hypot(v[1]);
+    [v[0] / l, v[1] / l]
+}
+
+/// The loaded tooth's boundary `line` with a notch of width `w` cut along the crack polyline
+/// `crack` (mouth = a vertex of `line`, then to the tip): the two flanks of the notch at ± w/2
+/// from the path, a semicircular end whose far point is the crack tip (docs/model.md §3.5).
+fn with_notch(
+    line: &[[f64; 2]],
+    crack: &[[f64; 2]],
+    w: f64,
+    size: impl Fn([f64; 2]) -> f64,
+) -> Vec<[f64; 2]> {
+    let h = 0.5 * w;
+    let mouth = crack[0];
+    let k = (0..line.len())
+        .min_by(|&a, &b| dist(line[a], mouth).total_cmp(&dist(line[b], mouth)))
+        .unwrap_or(0)
+        .clamp(1, line.len() - 2);
+    let tip = crack[crack.len() - 1];
+    let d_tip = unit([
+        tip[0] - crack[crack.len() - 2][0],
+        tip[1] - crack[crack.len() - 2][1],
+    ]);
+    let centre = [tip[0] - h * d_tip[0], tip[1] - h * d_tip[1]];
+    // The path from the mouth to the centre of the end, vertices closer than w to it dropped.
+    let mut path: Vec<[f64; 2]> = crack[..crack.len() - 1]
+        .iter()
+        .copied()
+        .filter(|&p| dist(p, centre) > w)
+        .collect();
+    path.push(centre);
+    let normal = |i: usize| {
+        let (a, b) = (path[i.saturating_sub(1)], path[(i + 1).min(path.len() - 1)]);
+        let d = unit([b[0] - a[0], b[1] - a[1]]);
+        [-d[1], d[0]]
+    };
+    let side = |sign: f64| -> Vec<[f64; 2]> {
+        let pts: Vec<[f64; 2]> = (1..path.len())
+            .map(|i| {
+                let n = normal(i);
+                [path[i][0] + sign * h * n[0], path[i][1] + sign * h * n[1]]
+            })
+            .collect();
+        pts
+    };
+    // The mouth corners on the boundary, at distance w/2 from the path's first segment.
+    let t = unit([
+        line[k + 1][0] - line[k - 1][0],
+        line[k + 1][1] - line[k - 1][1],
+    ]);
+    let n0 = normal(0);
+    let along = h / (t[0] * n0[0] + t[1] * n0[1]).abs().max(0.1);
+    let before = [mouth[0] - along * t[0], mouth[1] - along * t[1]];
+    let after = [mouth[0] + along * t[0], mouth[1] + along * t[1]];
+    // The flank on the side of `before` comes first.
+    let first = if (before[0] - mouth[0]) * n0[0] + (before[1] - mouth[1]) * n0[1] > 0.0 {
+        1.0
+    } else {
+        -1.0
+    };
+    let fine = |p: [f64; 2]| size(p).min(w);
+    let mut down = vec![before];
+    down.extend(side(first));
+    let mut notch = graded_polyline(&down, fine);
+    let nt = normal(path.len() - 1);
+    let cap = (1..8).map(|j| {
+        // From +first·n through the tip direction to −first·n.
+        let a = std::f64::consts::PI * j as f64 / 8.0;
+        let (s, c) = a.sin_cos();
+        let r = [
+            first * c * nt[0] + s * d_tip[0],
+            first * c * nt[1] + s * d_tip[1],
+        ];
+        [centre[0] + h * r[0], centre[1] + h * r[1]]
+    });
+    notch.extend(cap);
+    let mut up = side(-first);
+    up.reverse();
+    up.push(after);
+    notch.extend(graded_polyline(&up, fine));
+    let mut out = line[..k].to_vec();
+    out.extend(notch);
+    out.extend_from_slice(&line[k + 1..]);
+    out
+}
+
 /// Builds the gear domain: the outer loop of all teeth, the bore, the crack slit.
 fn gear_domain(
     tooth: &ToothGeometry,
     positions: &[LoadPosition],
     crack: Option<&CrackPath>,
+    fe_crack: FeCrack,
     settings: &MeshSettings,
 ) -> Result<(Domain, LoadedBoundary), FeError> {
     let fine = tooth.outline(FINE_OUTLINE)?;
@@ -423,7 +517,22 @@ fn gear_domain(
         let piece = graded_polyline(&t0[w[0]..=w[1]], |p| field.at(p));
         t0_final.extend_from_slice(&piece[1..]);
     }
-    let outer = outer_loop(tooth, &coarse, &t0_final, &field, settings);
+    let graded_crack = crack_line
+        .as_ref()
+        .map(|c| graded_polyline(c, |p| field.at(p)));
+    let (outer, slits) = match (graded_crack, fe_crack) {
+        (Some(c), FeCrack::Notch) => {
+            let notched = with_notch(&t0_final, &c, NOTCH_WIDTH, |p| field.at(p));
+            (
+                outer_loop(tooth, &coarse, &notched, &field, settings),
+                vec![],
+            )
+        }
+        (c, _) => (
+            outer_loop(tooth, &coarse, &t0_final, &field, settings),
+            c.into_iter().collect(),
+        ),
+    };
     // Bore.
     let n_bore = ((TAU * tooth.bore_radius / settings.body).ceil() as usize).max(32);
     let bore: Vec<[f64; 2]> = (0..n_bore)
@@ -432,10 +541,6 @@ fn gear_domain(
             [tooth.bore_radius * b.sin(), tooth.bore_radius * b.cos()]
         })
         .collect();
-    let slits = crack_line
-        .as_ref()
-        .map(|c| vec![graded_polyline(c, |p| field.at(p))])
-        .unwrap_or_default();
     let cum = arc_lengths(&t0_final);
     let centres = positions
         .iter()
@@ -546,7 +651,7 @@ pub fn tooth_stiffness(
     material: &Material,
     contact: &Contact,
     positions: &[(f64, f64)],
-    crack: Option<&CrackPath>,
+    crack: Option<(&CrackPath, FeCrack)>,
     settings: &MeshSettings,
 ) -> Result<ToothFeResult, FeError> {
     if positions.is_empty() {
@@ -559,7 +664,8 @@ pub fn tooth_stiffness(
         )));
     }
     let loads = load_positions(tooth, material, contact, positions);
-    let (domain, boundary) = gear_domain(tooth, &loads, crack, settings)?;
+    let (path, fe_crack) = crack.map_or((None, FeCrack::Slit), |(p, f)| (Some(p), f));
+    let (domain, boundary) = gear_domain(tooth, &loads, path, fe_crack, settings)?;
     let mesh = mesh::triangulate(
         &domain,
         &RefineOptions {
@@ -612,6 +718,10 @@ pub fn tooth_stiffness(
         mesh,
     })
 }
+
+/// Load positions of the FE single-tooth stiffness in the chain: AR = i/8, the nine of paper
+/// Fig. 11 (paper §3).
+pub const CHAIN_POSITIONS: usize = 9;
 
 /// Smallest Hertz half-width (m), where the pinion's radius of curvature vanishes (AR = 0 at the
 /// base circle): the element size at the load patches, so that no patch is a point load.
@@ -724,13 +834,88 @@ impl FeToothModel {
             &self.material,
             &self.contact,
             &pos,
-            Some(&crack),
+            Some((&crack, self.pem.options().fe_crack)),
             &self.settings,
         )?;
         Ok(ToothComparison {
             crack,
             pem: curve.stiffness,
             fe,
+        })
+    }
+
+    /// A tooth of `which` at `positions` equally spaced angle ratios (paper Fig. 11): the pinion
+    /// with a crack of `crack_length` (m), the gear healthy.
+    pub fn tooth(
+        &self,
+        which: Gear,
+        crack_length: f64,
+        positions: usize,
+    ) -> Result<ToothFeResult, FeError> {
+        let pos = self
+            .pem
+            .ratio_positions(which, positions, self.pem.options().angle_ratio);
+        let (geometry, crack) = match which {
+            Gear::Pinion => (
+                &self.pem.mesh().pinion,
+                Some(self.crack_path(crack_length)?),
+            ),
+            Gear::Gear => (&self.pem.mesh().gear, None),
+        };
+        tooth_stiffness(
+            geometry,
+            &self.material,
+            &self.contact,
+            &pos,
+            crack.as_ref().map(|c| (c, self.pem.options().fe_crack)),
+            &self.settings,
+        )
+    }
+
+    /// The single-tooth stiffness of a tooth of `which` as the chain uses it: the centre-line
+    /// K_i at `positions` angle ratios and their sixth-degree fit (paper §3, Table 3;
+    /// docs/model.md §3.5).
+    pub fn fit(
+        &self,
+        which: Gear,
+        crack_length: f64,
+        positions: usize,
+    ) -> Result<ToothFit, FeError> {
+        let r = self.tooth(which, crack_length, positions)?;
+        let ar: Vec<f64> = r.positions.iter().map(|p| p.ar).collect();
+        let geometry = match which {
+            Gear::Pinion => &self.pem.mesh().pinion,
+            Gear::Gear => &self.pem.mesh().gear,
+        };
+        Ok(ToothFit::new(
+            geometry,
+            self.pem.options().angle_ratio,
+            &ar,
+            &r.centre_line,
+        )?)
+    }
+
+    /// The fitted teeth of an experiment: the healthy gear tooth and the pinion in each distinct
+    /// crack state of `lengths` (m), each solved once, in parallel (docs/model.md §3.5).
+    pub fn fitted_teeth(&self, lengths: &[f64]) -> Result<FittedTeeth, FeError> {
+        let mut keys: Vec<(i64, f64)> = lengths
+            .iter()
+            .map(|&q| Ok((self.pem.crack_key(q)?, q)))
+            .collect::<Result<_, FeError>>()?;
+        keys.sort_by_key(|k| k.0);
+        keys.dedup_by_key(|k| k.0);
+        let jobs: Vec<(Gear, f64)> = std::iter::once((Gear::Gear, 0.0))
+            .chain(keys.iter().map(|&(_, q)| (Gear::Pinion, q)))
+            .collect();
+        let mut fits = jobs
+            .par_iter()
+            .map(|&(which, q)| self.fit(which, q, CHAIN_POSITIONS).map(Arc::new))
+            .collect::<Result<Vec<_>, FeError>>()?
+            .into_iter();
+        let gear = fits.next().expect("the gear job is first");
+        Ok(FittedTeeth {
+            gear,
+            pinion: keys.iter().map(|k| k.0).zip(fits).collect(),
         })
     }
 
@@ -752,7 +937,7 @@ impl FeToothModel {
                     &self.material,
                     &self.contact,
                     &[(f64::NAN, pitch)],
-                    Some(&crack),
+                    Some((&crack, self.pem.options().fe_crack)),
                     &self.settings.scaled(factor),
                 )?;
                 Ok(ConvergenceLevel {
@@ -798,6 +983,74 @@ mod tests {
             let pl = crate::experiment::paper().crack_path.path_length;
             [0.0, 25.0, 45.0].map(|clp| m.pinion(clp / 100.0 * pl, 9).unwrap())
         })
+    }
+
+    #[test]
+    fn a_notch_of_0_01_mm_and_a_slit_give_close_stiffness() {
+        // The same path as a slit and as the paper's 0.01 mm notch, pitch point, coarse mesh
+        // (sizes × 2; the notch flanks are meshed at ≤ 0.01 mm either way).
+        let exp = crate::experiment::paper();
+        let pl = exp.crack_path.path_length;
+        let with = |fe_crack: FeCrack| {
+            let mut opts = exp.model.clone();
+            opts.fe_crack = fe_crack;
+            let pem = StiffnessModel::new(&exp.pair, &exp.crack_path, &opts).unwrap();
+            FeToothModel::new(
+                &pem,
+                &exp.pair,
+                &exp.crack_path,
+                exp.operating.input_torque,
+                MeshSettings::converged().scaled(2.0),
+            )
+        };
+        let (slit, notch) = (with(FeCrack::Slit), with(FeCrack::Notch));
+        for clp in [25.0, 45.0] {
+            let q = clp / 100.0 * pl;
+            let s = slit.convergence(q, &[1.0]).unwrap()[0];
+            let n = notch.convergence(q, &[1.0]).unwrap()[0];
+            // The notch removes a sliver of material: a little softer, within 1 %.
+            assert!(n.centre_line <= s.centre_line * 1.001, "CLP {clp}");
+            assert!(
+                (n.centre_line / s.centre_line - 1.0).abs() < 0.01,
+                "CLP {clp}"
+            );
+            assert!(
+                (n.load_point / s.load_point - 1.0).abs() < 0.01,
+                "CLP {clp}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_gear_tooth_and_the_chain_fits_come_from_the_same_fe_problem() {
+        // A coarse mesh (every size × 2): the gear's healthy tooth against its PEM, the fits of
+        // the chain, one solve per distinct crack state.
+        let m = model_with(
+            MeshSettings::converged().scaled(2.0),
+            Elasticity::PlaneStress,
+        );
+        let pl = crate::experiment::paper().crack_path.path_length;
+        let fits = m.fitted_teeth(&[0.0, 0.25 * pl, 0.0, 0.25 * pl]).unwrap();
+        assert_eq!(fits.pinion.len(), 2);
+        let gear = m.pem.tooth(Gear::Gear, 0.0).unwrap();
+        for (&r, &k) in fits.gear.ar.iter().zip(&fits.gear.k) {
+            let a = m
+                .pem
+                .ratio_positions(Gear::Gear, 9, m.pem.options().angle_ratio)
+                [(r * 8.0).round() as usize]
+                .1;
+            let pem = gear.stiffness(a).unwrap();
+            assert!(
+                (k - pem).abs() < 0.15 * pem,
+                "gear AR {r}: FE {k:e} PEM {pem:e}"
+            );
+        }
+        for f in fits.pinion.values().chain([&fits.gear]) {
+            assert!(f.max_residual < 0.01, "{}", f.max_residual);
+        }
+        let healthy = &fits.pinion[&m.pem.crack_key(0.0).unwrap()];
+        let cracked = &fits.pinion[&m.pem.crack_key(0.25 * pl).unwrap()];
+        assert!(cracked.at_ratio(0.0) < healthy.at_ratio(0.0));
     }
 
     #[test]

@@ -21,6 +21,7 @@
 //! sum on the partial interval.
 
 mod compliance;
+mod fitted;
 mod model;
 mod pair;
 mod table;
@@ -31,6 +32,7 @@ pub use compliance::{
     Compliances, ElasticConstants, FoundationCoefficients, PairCompliances, SAINSOT_H_FI_RANGE,
     SAINSOT_THETA_F_RANGE, hertz_stiffness,
 };
+pub use fitted::{FIT_DEGREE, FittedTeeth, ToothFit, angle_ratio_of_roll};
 pub use model::{StiffnessModel, StiffnessRatioCurve};
 pub use pair::{PairStiffness, PairTableCache};
 pub use table::{MeshStiffness, PairContact, PairStiffnessTable};

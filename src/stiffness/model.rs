@@ -2,6 +2,7 @@
 //! teeth prepared once, cracked teeth, pairs, cached tables and the mesh stiffness.
 
 use super::compliance::{ElasticConstants, FoundationCoefficients, hertz_stiffness};
+use super::fitted::{FittedTeeth, fitted_table};
 use super::pair::{ModelKey, PairStiffness, PairTableCache, check_points};
 use super::table::{MeshStiffness, PairStiffnessTable};
 use super::tooth::{INTERVALS, SectionTable, ToothBase, ToothStiffness};
@@ -119,6 +120,7 @@ impl StiffnessModel {
                 uncut: opts.uncut_sections,
                 elasticity: opts.elasticity,
                 root_angle: opts.root_angle,
+                fe: (opts.stiffness_method, opts.fe_crack),
             },
             mesh: Arc::new(mesh),
             pinion,
@@ -254,13 +256,8 @@ impl StiffnessModel {
         cache: &mut PairTableCache,
     ) -> Result<Arc<PairStiffnessTable>, StiffnessError> {
         check_points(points)?;
-        if cache.owner.as_ref() != Some(&self.key) {
-            cache.clear();
-            cache.owner = Some(self.key.clone());
-        }
-        let path = self.crack_path(crack_length)?;
-        // Key: the modelled (clipped) length, to the picometre.
-        let key = ((path.effective_length * 1e12).round() as i64, points);
+        cache.follow(&self.key);
+        let key = (self.crack_key(crack_length)?, points, false);
         if let Some(t) = cache.tables.get(&key) {
             return Ok(t.clone());
         }
@@ -283,6 +280,54 @@ impl StiffnessModel {
         points: usize,
         cache: &mut PairTableCache,
     ) -> Result<MeshStiffness, StiffnessError> {
+        self.mesh_with(state, |q| self.pair_table_cached(q, points, cache))
+    }
+
+    /// As [`Self::mesh_stiffness`], with the single-tooth stiffnesses of `fits` (the sixth-degree
+    /// fits of paper Table 3, e.g. from finite elements) and the constant Hertz stiffness instead
+    /// of the potential-energy compliances (paper eq. (3), docs/model.md §3.5).
+    pub fn mesh_stiffness_fitted(
+        &self,
+        state: &CrackState,
+        points: usize,
+        cache: &mut PairTableCache,
+        fits: &FittedTeeth,
+    ) -> Result<MeshStiffness, StiffnessError> {
+        check_points(points)?;
+        cache.follow(&self.key);
+        self.mesh_with(state, |q| {
+            let key = self.crack_key(q)?;
+            let id = (key, points, true);
+            if let Some(t) = cache.tables.get(&id) {
+                return Ok(t.clone());
+            }
+            let pinion = fits.pinion.get(&key).ok_or_else(|| {
+                StiffnessError::OutOfRange(format!(
+                    "no fitted single-tooth stiffness for a crack of {} mm",
+                    q * 1e3
+                ))
+            })?;
+            let table = Arc::new(fitted_table(
+                &self.mesh, self.hertz, pinion, &fits.gear, points,
+            ));
+            cache.tables.insert(id, table.clone());
+            Ok(table)
+        })
+    }
+
+    /// The key of a pinion crack state in the caches: the modelled (clipped) length, to the
+    /// picometre.
+    pub fn crack_key(&self, crack_length: f64) -> Result<i64, StiffnessError> {
+        let path = self.crack_path(crack_length)?;
+        Ok((path.effective_length * 1e12).round() as i64)
+    }
+
+    /// Every pinion tooth's pair table from `table`, tooth errors naming the tooth.
+    fn mesh_with(
+        &self,
+        state: &CrackState,
+        mut table: impl FnMut(f64) -> Result<Arc<PairStiffnessTable>, StiffnessError>,
+    ) -> Result<MeshStiffness, StiffnessError> {
         let z = self.mesh.pinion.teeth as usize;
         if state.lengths.len() != z {
             return Err(StiffnessError::OutOfRange(format!(
@@ -295,13 +340,12 @@ impl StiffnessModel {
             .iter()
             .enumerate()
             .map(|(n, &q)| {
-                self.pair_table_cached(q, points, cache)
-                    .map_err(|e| match e {
-                        StiffnessError::Crack(CrackError::Length { .. }) => {
-                            StiffnessError::OutOfRange(format!("pinion tooth #{}: {e}", n + 1))
-                        }
-                        e => e,
-                    })
+                table(q).map_err(|e| match e {
+                    StiffnessError::Crack(CrackError::Length { .. }) => {
+                        StiffnessError::OutOfRange(format!("pinion tooth #{}: {e}", n + 1))
+                    }
+                    e => e,
+                })
             })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(MeshStiffness {
@@ -345,16 +389,10 @@ impl StiffnessModel {
                 "a stiffness-ratio curve needs between 2 and {MAX_GRID_POINTS} positions (got {positions})"
             )));
         }
-        let g = &self.pinion.geometry;
-        let eps_start = g.involute_start_param + g.alpha2;
-        let eps_tip = g.tip_param + g.alpha2;
-        let ars: Vec<f64> = (0..positions)
-            .map(|i| i as f64 / (positions - 1) as f64)
-            .collect();
-        let alpha1: Vec<f64> = ars
-            .iter()
-            .map(|&r| angle_ratio_to_roll(r, eps_start, eps_tip, ar) - g.alpha2)
-            .collect();
+        let (ars, alpha1): (Vec<f64>, Vec<f64>) = self
+            .ratio_positions(Gear::Pinion, positions, ar)
+            .into_iter()
+            .unzip();
         let tooth = self.tooth(Gear::Pinion, crack_length)?;
         let healthy = self.tooth(Gear::Pinion, 0.0)?;
         let stiffness = alpha1
@@ -373,6 +411,25 @@ impl StiffnessModel {
             stiffness,
             healthy_reference,
         })
+    }
+
+    /// (AR_i, α1_i) of `positions` ≥ 2 equally spaced angle ratios from the start of the involute
+    /// (AR = 0) to the tip (AR = 1) of a tooth of `which` (paper Fig. 11, docs/model.md §2.8).
+    pub fn ratio_positions(
+        &self,
+        which: Gear,
+        positions: usize,
+        ar: AngleRatio,
+    ) -> Vec<(f64, f64)> {
+        let g = &self.base(which).geometry;
+        let eps_start = g.involute_start_param + g.alpha2;
+        let eps_tip = g.tip_param + g.alpha2;
+        (0..positions)
+            .map(|i| {
+                let r = i as f64 / (positions.max(2) - 1) as f64;
+                (r, angle_ratio_to_roll(r, eps_start, eps_tip, ar) - g.alpha2)
+            })
+            .collect()
     }
 }
 

@@ -7,7 +7,8 @@ use super::tooth::ToothStiffness;
 use super::{MAX_GRID_POINTS, StiffnessError};
 use crate::geometry::MeshGeometry;
 use crate::params::{
-    CrackModel, CrackOrientation, CrackPathParams, Elasticity, PairParams, RootAngle, UncutSections,
+    CrackModel, CrackOrientation, CrackPathParams, Elasticity, FeCrack, PairParams, RootAngle,
+    StiffnessMethod, UncutSections,
 };
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -129,6 +130,8 @@ pub(super) struct ModelKey {
     pub(super) uncut: UncutSections,
     pub(super) elasticity: Elasticity,
     pub(super) root_angle: RootAngle,
+    /// The FE fits a cache's fitted tables came from depend on these.
+    pub(super) fe: (StiffnessMethod, FeCrack),
 }
 
 /// Pair-stiffness tables already built, keyed by crack length and grid size, to be shared by all
@@ -137,7 +140,8 @@ pub(super) struct ModelKey {
 #[derive(Debug, Clone, Default)]
 pub struct PairTableCache {
     pub(super) owner: Option<ModelKey>,
-    pub(super) tables: HashMap<(i64, usize), Arc<PairStiffnessTable>>,
+    /// Keyed by (crack key, grid points, fitted single-tooth stiffness).
+    pub(super) tables: HashMap<(i64, usize, bool), Arc<PairStiffnessTable>>,
     /// 1/k_h + healthy gear compliance per grid size.
     pub(super) hertz_and_gear: HashMap<usize, Arc<Vec<f64>>>,
 }
@@ -156,6 +160,14 @@ impl PairTableCache {
     /// True when no table is held.
     pub fn is_empty(&self) -> bool {
         self.tables.is_empty()
+    }
+
+    /// Empties the cache when it was filled for another model than `key`.
+    pub(super) fn follow(&mut self, key: &ModelKey) {
+        if self.owner.as_ref() != Some(key) {
+            self.clear();
+            self.owner = Some(key.clone());
+        }
     }
 
     /// Drops every table.

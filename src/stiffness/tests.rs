@@ -871,3 +871,57 @@ impl StiffnessModel {
         })
     }
 }
+
+#[test]
+fn fitted_potential_energy_teeth_reproduce_the_potential_energy_mesh_stiffness() {
+    // The paper's route (K_i at AR = i/8, sixth-degree fit, Hertz constant) applied to the PEM's
+    // own K_i must give back the PEM pair stiffness up to the fit error.
+    let m = model();
+    let ar = m.options().angle_ratio;
+    let fit = |which: Gear, q: f64| {
+        let tooth = m.tooth(which, q).unwrap();
+        let pos = m.ratio_positions(which, 9, ar);
+        let (r, k): (Vec<f64>, Vec<f64>) = pos
+            .iter()
+            .map(|&(r, a)| (r, tooth.stiffness(a).unwrap()))
+            .unzip();
+        let geometry = match which {
+            Gear::Pinion => &m.mesh().pinion,
+            Gear::Gear => &m.mesh().gear,
+        };
+        Arc::new(ToothFit::new(geometry, ar, &r, &k).unwrap())
+    };
+    let (healthy, cracked) = (0.0, q(25.0));
+    let fits = FittedTeeth {
+        gear: fit(Gear::Gear, 0.0),
+        pinion: [healthy, cracked]
+            .iter()
+            .map(|&l| (m.crack_key(l).unwrap(), fit(Gear::Pinion, l)))
+            .collect(),
+    };
+    assert!(fits.gear.max_residual < 2e-3, "{}", fits.gear.max_residual);
+    let mut state = CrackState::healthy(m.mesh().pinion.teeth);
+    state.lengths[0] = cracked;
+    let mut cache = PairTableCache::new();
+    let pem = m.mesh_stiffness(&state, 201, &mut cache).unwrap();
+    let fitted = m
+        .mesh_stiffness_fitted(&state, 201, &mut cache, &fits)
+        .unwrap();
+    for tooth in [0, 1] {
+        for (a, b) in pem.pairs[tooth]
+            .values
+            .iter()
+            .zip(&fitted.pairs[tooth].values)
+        {
+            assert_rel("fitted pair stiffness", *b, *a, 5e-3);
+        }
+    }
+    // Fitted and potential-energy tables are cached apart.
+    assert_ne!(pem.pairs[0].values, fitted.pairs[0].values);
+    // A crack state without a fit is an error, not a silent fallback.
+    state.lengths[1] = q(10.0);
+    assert!(
+        m.mesh_stiffness_fitted(&state, 201, &mut cache, &fits)
+            .is_err()
+    );
+}

@@ -8,13 +8,15 @@ use super::needs::Needs;
 use crate::contact::{self, ContactAnalysis, Fig5Cases, Fig5Study};
 use crate::dynamics::{self, Response};
 use crate::experiment::Experiment;
+use crate::fe::tooth::{FeToothModel, MeshSettings};
 use crate::params::CrackState;
+use crate::params::StiffnessMethod;
 use crate::signal::indicators::{self, Indicators};
 use crate::signal::noise::{self, NoisyCase};
 use crate::signal::spectrum::{
     FftBuffers, MinProminence, SpectralPeak, Spectrum, SpectrumAnalyzer,
 };
-use crate::stiffness::{MeshStiffness, PairTableCache, StiffnessModel};
+use crate::stiffness::{FittedTeeth, MeshStiffness, PairTableCache, StiffnessModel};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::f64::consts::PI;
@@ -63,6 +65,32 @@ impl StiffnessCase {
             }
         })
     }
+}
+
+/// With `model.stiffness_method: finite_element`, the FE single-tooth stiffness fits of the
+/// healthy gear tooth and of every distinct pinion crack state of the experiment, each solved
+/// once (docs/model.md §3.5); `None` with the potential-energy method.
+fn fe_fits(
+    exp: &Experiment,
+    model: &StiffnessModel,
+    states: &DistinctStates,
+) -> Result<Option<FittedTeeth>, StudyError> {
+    if exp.model.stiffness_method != StiffnessMethod::FiniteElement {
+        return Ok(None);
+    }
+    let lengths: Vec<f64> = states
+        .first
+        .iter()
+        .flat_map(|&(sw, c)| exp.sweeps[sw].cases[c].cracks.lengths.iter().copied())
+        .collect();
+    let fe = FeToothModel::new(
+        model,
+        &exp.pair,
+        &exp.crack_path,
+        exp.operating.input_torque,
+        MeshSettings::converged(),
+    );
+    Ok(Some(fe.fitted_teeth(&lengths)?))
 }
 
 /// Everything derived from one case's signal.
@@ -186,14 +214,17 @@ impl<'a> StudyData<'a> {
         let points = exp.simulation.stiffness_grid_points;
         // each distinct crack state once (pair tables shared through the cache)
         let states = DistinctStates::of(exp);
+        let fits = fe_fits(exp, &model, &states)?;
         let cases: Vec<StiffnessCase> = states
             .first
             .iter()
             .map(|&(sw, c)| {
                 let cracks = &exp.sweeps[sw].cases[c].cracks;
-                Ok(StiffnessCase::new(Arc::new(
-                    model.mesh_stiffness(cracks, points, &mut cache)?,
-                )))
+                let mesh = match &fits {
+                    Some(f) => model.mesh_stiffness_fitted(cracks, points, &mut cache, f)?,
+                    None => model.mesh_stiffness(cracks, points, &mut cache)?,
+                };
+                Ok(StiffnessCase::new(Arc::new(mesh)))
             })
             .collect::<Result<_, StudyError>>()?;
         data.stiffness = states

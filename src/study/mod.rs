@@ -18,7 +18,7 @@ use crate::experiment::{self, Experiment, InputError};
 use crate::format;
 use crate::params::{
     AngleRatio, CrackModel, CrackOrientation, Elasticity, FrictionLoad, InitialConditions,
-    RootAngle, RootFillet, UncutSections,
+    RootAngle, RootFillet, StiffnessMethod, UncutSections,
 };
 use crate::results::{Assumption, ExperimentResult, Flag, FlagLevel, ParameterRow};
 use crate::units;
@@ -263,6 +263,21 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
             "Angle of the stiffness-ratio curve of Fig. 11: roll angle α1 + α2, or polar angle of the load point (docs/model.md §2.8).",
         ),
         a(
+            "model.stiffness_method",
+            match m.stiffness_method {
+                StiffnessMethod::PotentialEnergy => "potential_energy",
+                StiffnessMethod::FiniteElement => "finite_element",
+            },
+            match m.stiffness_method {
+                StiffnessMethod::PotentialEnergy => {
+                    "Single-tooth stiffness of the mesh-stiffness chain by the potential-energy method: bending, shear, axial and fillet-foundation compliances (docs/model.md §2)."
+                }
+                StiffnessMethod::FiniteElement => {
+                    "Single-tooth stiffness of the chain as the paper took it: 2-D finite-element K_i = F/δ_i (centre-line deflection) at AR = i/8, sixth-degree fit of K_i/K_max against AR, Hertz added as a constant; pinion and gear both by FE (docs/model.md §3.5)."
+                }
+            },
+        ),
+        a(
             "model.initial_conditions",
             match m.initial_conditions {
                 InitialConditions::Zero => "zero",
@@ -273,7 +288,15 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
         a(
             "fixed",
             "—",
-            "Potential-energy stiffness instead of the paper's SolidWorks FE study; Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (docs/model.md §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (docs/model.md §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
+            &format!(
+                "{}; Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (docs/model.md §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (docs/model.md §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
+                match m.stiffness_method {
+                    StiffnessMethod::PotentialEnergy =>
+                        "Potential-energy stiffness instead of the paper's SolidWorks FE study",
+                    StiffnessMethod::FiniteElement =>
+                        "Open 2-D FE stiffness in place of the paper's SolidWorks FE study",
+                }
+            ),
         ),
         a(
             "simulation.seed",
