@@ -22,8 +22,9 @@ use crate::geometry::{ToothGeometry, ToothOutline};
 use crate::params::{CrackPathParams, FeCrack, PairParams};
 use crate::stiffness::{FittedTeeth, Gear, StiffnessModel, ToothFit};
 use rayon::prelude::*;
+use std::collections::HashMap;
 use std::f64::consts::TAU;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// Element sizes of the graded mesh (m). The size at a point is the smallest of the feature
 /// sizes grown linearly with the distance from their feature, capped by the coarse sizes.
@@ -719,6 +720,24 @@ pub fn tooth_stiffness(
     })
 }
 
+/// The FE solves of this run, by their inputs: each distinct tooth problem (gear, crack state,
+/// mesh, load, positions) is solved once per run, whichever experiment or output asks first
+/// (docs/model.md §3.5). A result is a pure function of its key.
+fn memo(
+    key: String,
+    solve: impl FnOnce() -> Result<ToothFeResult, FeError>,
+) -> Result<Arc<ToothFeResult>, FeError> {
+    static SOLVED: OnceLock<Mutex<HashMap<String, Arc<ToothFeResult>>>> = OnceLock::new();
+    let solved = SOLVED.get_or_init(Default::default);
+    let lock = || solved.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(r) = lock().get(&key) {
+        return Ok(r.clone());
+    }
+    let r = Arc::new(solve()?);
+    lock().insert(key, r.clone());
+    Ok(r)
+}
+
 /// Load positions of the FE single-tooth stiffness in the chain: AR = i/8, the nine of paper
 /// Fig. 11 (paper §3).
 pub const CHAIN_POSITIONS: usize = 9;
@@ -759,7 +778,7 @@ pub struct ToothComparison {
     /// PEM K_i = 1/(1/k_b + 1/k_s + 1/k_a + 1/k_f), no Hertz (docs/model.md §2.8), N/m.
     pub pem: Vec<f64>,
     /// The FE result.
-    pub fe: ToothFeResult,
+    pub fe: Arc<ToothFeResult>,
 }
 
 impl FeToothModel {
@@ -822,21 +841,8 @@ impl FeToothModel {
             positions,
             self.pem.options().angle_ratio,
         )?;
-        let pos: Vec<(f64, f64)> = curve
-            .ar
-            .iter()
-            .copied()
-            .zip(curve.alpha1.iter().copied())
-            .collect();
         let crack = self.crack_path(crack_length)?;
-        let fe = tooth_stiffness(
-            &self.pem.mesh().pinion,
-            &self.material,
-            &self.contact,
-            &pos,
-            Some((&crack, self.pem.options().fe_crack)),
-            &self.settings,
-        )?;
+        let fe = self.tooth(Gear::Pinion, crack_length, positions)?;
         Ok(ToothComparison {
             crack,
             pem: curve.stiffness,
@@ -851,10 +857,9 @@ impl FeToothModel {
         which: Gear,
         crack_length: f64,
         positions: usize,
-    ) -> Result<ToothFeResult, FeError> {
-        let pos = self
-            .pem
-            .ratio_positions(which, positions, self.pem.options().angle_ratio);
+    ) -> Result<Arc<ToothFeResult>, FeError> {
+        let opts = self.pem.options();
+        let pos = self.pem.ratio_positions(which, positions, opts.angle_ratio);
         let (geometry, crack) = match which {
             Gear::Pinion => (
                 &self.pem.mesh().pinion,
@@ -862,14 +867,22 @@ impl FeToothModel {
             ),
             Gear::Gear => (&self.pem.mesh().gear, None),
         };
-        tooth_stiffness(
-            geometry,
-            &self.material,
-            &self.contact,
-            &pos,
-            crack.as_ref().map(|c| (c, self.pem.options().fe_crack)),
-            &self.settings,
-        )
+        // Everything the solve depends on; f64 Debug output round-trips, so equal keys are
+        // equal inputs.
+        let key = format!(
+            "{geometry:?}|{:?}|{:?}|{:?}|{pos:?}|{crack:?}|{:?}",
+            self.material, self.contact, self.settings, opts.fe_crack
+        );
+        memo(key, || {
+            tooth_stiffness(
+                geometry,
+                &self.material,
+                &self.contact,
+                &pos,
+                crack.as_ref().map(|c| (c, opts.fe_crack)),
+                &self.settings,
+            )
+        })
     }
 
     /// The single-tooth stiffness of a tooth of `which` as the chain uses it: the centre-line

@@ -73,6 +73,7 @@ registry! {
     fe_tooth_stiffness::FeToothStiffness,
     fe_convergence::FeConvergence,
     fe_mesh::FeMesh,
+    stiffness_methods::StiffnessMethods,
 }
 
 /// One requested output.
