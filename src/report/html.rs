@@ -15,6 +15,12 @@ use minijinja::{Environment, Value};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
+mod params;
+mod scorecard;
+
+use params::*;
+use scorecard::*;
+
 const TEMPLATE: &str = include_str!("../../templates/index.html");
 
 /// The paper, as the page cites it.
@@ -114,43 +120,6 @@ struct FigureView {
     matrix: Option<MatrixView>,
 }
 
-/// Paper, ours and the difference for the numbers printed under the panels of a figure.
-#[derive(Serialize, Clone)]
-struct MatrixView {
-    caption: String,
-    columns: Vec<String>,
-    rows: Vec<MatrixRow>,
-    rule: String,
-}
-
-#[derive(Serialize, Clone)]
-struct MatrixRow {
-    label: String,
-    anchor: String,
-    cells: Vec<MatrixCell>,
-}
-
-#[derive(Serialize, Clone)]
-struct MatrixCell {
-    paper: String,
-    ours: String,
-    delta: String,
-    class: &'static str,
-}
-
-/// One printed number of the paper beside ours.
-#[derive(Serialize)]
-struct NumberView {
-    statement: String,
-    figure_href: Option<String>,
-    paper: String,
-    ours: String,
-    delta: String,
-    class: &'static str,
-    verdict: &'static str,
-    reason: String,
-}
-
 #[derive(Serialize)]
 struct CellView {
     text: String,
@@ -168,204 +137,6 @@ struct TableView {
     notes: Vec<String>,
     /// Set when the same table is printed earlier: its label and anchor.
     same_as: Option<NavItem>,
-}
-
-#[derive(Serialize)]
-struct ClaimView {
-    statement: String,
-    paper_figure: Option<String>,
-    figure_href: Option<String>,
-    paper_value: String,
-    observed: String,
-    /// The start of a long piece of evidence (the whole of it folds out).
-    observed_short: Option<String>,
-    verdict: &'static str,
-}
-
-#[derive(Serialize, Clone, PartialEq)]
-struct RowView {
-    field: String,
-    value: String,
-    origin: String,
-    meaning: String,
-}
-
-fn score(claims: &[Claim]) -> String {
-    let agree = claims
-        .iter()
-        .filter(|c| c.verdict == Verdict::Agrees)
-        .count();
-    if claims.is_empty() {
-        "no claims checked".into()
-    } else {
-        format!(
-            "{agree} of {} claims agree, {} differ",
-            claims.len(),
-            claims.len() - agree
-        )
-    }
-}
-
-/// "17 of 30 reproduce": how many of the claims agree.
-fn score_of<'a>(claims: impl Iterator<Item = &'a Claim>, agree_word: &str) -> String {
-    let (mut n, mut agree) = (0, 0);
-    for c in claims {
-        n += 1;
-        agree += usize::from(c.verdict == Verdict::Agrees);
-    }
-    if n == 0 {
-        String::new()
-    } else {
-        format!("{agree} of {n} {agree_word}")
-    }
-}
-
-/// The colour class of a deviation, by its tolerance: within half, within, within twice, beyond.
-fn deviation_class(n: &ClaimNumber) -> &'static str {
-    let r = n.deviation_percent.abs() / n.tolerance_percent.max(f64::MIN_POSITIVE);
-    if r <= 0.5 {
-        "dev0"
-    } else if r <= 1.0 {
-        "dev1"
-    } else if r <= 2.0 {
-        "dev2"
-    } else {
-        "dev3"
-    }
-}
-
-/// A number with its unit ("1.75 µm", "2.87").
-fn with_unit(v: f64, unit: &str) -> String {
-    if unit.is_empty() {
-        format::sig(v, 3)
-    } else {
-        format!("{} {unit}", format::sig(v, 3))
-    }
-}
-
-/// The short label of a claim: its statement without the figure reference and the quantity.
-fn claim_label(c: &Claim) -> String {
-    let s = c.statement.split(" — ").next().unwrap_or(&c.statement);
-    match s.find(" (Fig") {
-        Some(i) => s[..i].to_string(),
-        None => s.to_string(),
-    }
-}
-
-fn number_view(c: &Claim, figure_href: Option<String>) -> NumberView {
-    let n = c.number.as_ref().expect("a number claim");
-    let within = if c.verdict == Verdict::Agrees {
-        "within"
-    } else {
-        "beyond"
-    };
-    NumberView {
-        statement: c.statement.clone(),
-        figure_href,
-        paper: with_unit(n.paper, &n.unit),
-        ours: with_unit(n.ours, &n.unit),
-        delta: format::percent(n.deviation_percent),
-        class: deviation_class(n),
-        verdict: verdict_word(c.verdict),
-        reason: format!(
-            "{} from the paper, {within} ±{} %",
-            format::percent(n.deviation_percent),
-            format::sig(n.tolerance_percent, 3)
-        ),
-    }
-}
-
-fn verdict_word(v: Verdict) -> &'static str {
-    match v {
-        Verdict::Agrees => "agrees",
-        Verdict::Differs => "differs",
-    }
-}
-
-fn empty_cell() -> MatrixCell {
-    MatrixCell {
-        paper: String::new(),
-        ours: String::new(),
-        delta: String::new(),
-        class: "",
-    }
-}
-
-/// The printed numbers of each panel figure (at least two panels): one row per panel, one
-/// column per quantity, keyed by the paper figure number ("22").
-fn number_matrices(e: &ExperimentResult, figures: &[FigureView]) -> Vec<(String, MatrixView)> {
-    let mut out: Vec<(String, MatrixView)> = Vec::new();
-    for c in &e.claims {
-        let (Some(n), Some(paper)) = (&c.number, c.paper_figure.as_deref()) else {
-            continue;
-        };
-        let Some(panel) = super::panel_of(Some(paper)) else {
-            continue;
-        };
-        let k = match out.iter().position(|(p, _)| p == panel) {
-            Some(k) => k,
-            None => {
-                out.push((
-                    panel.to_string(),
-                    MatrixView {
-                        caption: format!(
-                            "Paper Fig. {panel}: the values printed under its panels beside ours"
-                        ),
-                        columns: Vec::new(),
-                        rows: Vec::new(),
-                        rule: String::new(),
-                    },
-                ));
-                out.len() - 1
-            }
-        };
-        let m = &mut out[k].1;
-        if !m.columns.contains(&n.quantity) {
-            m.columns.push(n.quantity.clone());
-        }
-        let col = m.columns.iter().position(|q| *q == n.quantity).unwrap_or(0);
-        let label = format!("{paper}: {}", claim_label(c));
-        let anchor = e
-            .figures
-            .iter()
-            .zip(figures)
-            .find(|(f, _)| f.paper_figure.as_deref() == Some(paper))
-            .map(|(_, v)| v.anchor.clone())
-            .unwrap_or_default();
-        let row = match m.rows.iter().position(|r| r.label == label) {
-            Some(r) => r,
-            None => {
-                m.rows.push(MatrixRow {
-                    label,
-                    anchor,
-                    cells: Vec::new(),
-                });
-                m.rows.len() - 1
-            }
-        };
-        let cells = &mut m.rows[row].cells;
-        while cells.len() <= col {
-            cells.push(empty_cell());
-        }
-        cells[col] = MatrixCell {
-            paper: with_unit(n.paper, &n.unit),
-            ours: with_unit(n.ours, &n.unit),
-            delta: format::percent(n.deviation_percent),
-            class: deviation_class(n),
-        };
-        m.rule = format!(
-            "Colour: the deviation within half the tolerance of ±{} % (dark green), within it (light green), within twice it (orange), beyond (red).",
-            format::sig(n.tolerance_percent, 3)
-        );
-    }
-    out.retain(|(_, m)| m.rows.len() >= 2);
-    for (_, m) in &mut out {
-        let width = m.columns.len();
-        for r in &mut m.rows {
-            r.cells.resize_with(width, empty_cell);
-        }
-    }
-    out
 }
 
 fn paper_ref(kind: &str, v: &Option<String>) -> Option<String> {
@@ -487,132 +258,9 @@ fn table_view(
     }
 }
 
-/// Unit suffixes of the YAML field names and how the page writes them.
-const UNIT_SUFFIXES: [(&str, &str); 12] = [
-    ("_n_s_per_m", "N·s/m"),
-    ("_n_per_m", "N/m"),
-    ("_kg_m2", "kg·m²"),
-    ("_mm", "mm"),
-    ("_deg", "°"),
-    ("_khz", "kHz"),
-    ("_hz", "Hz"),
-    ("_nm", "N·m"),
-    ("_pa", "Pa"),
-    ("_kg", "kg"),
-    ("_db", "dB"),
-    ("_percent", "%"),
-];
-
-/// A field path in words: `gear_pair.pinion.fillet_radius_mm` → "Pinion: fillet radius (mm)".
-fn field_name(path: &str) -> String {
-    let mut parts: Vec<&str> = path.split('.').collect();
-    let leaf = parts.pop().unwrap_or(path);
-    let (leaf, unit) = UNIT_SUFFIXES
-        .iter()
-        .find_map(|(suf, u)| leaf.strip_suffix(suf).map(|l| (l, Some(*u))))
-        .unwrap_or((leaf, None));
-    let words = |s: &str| s.replace('_', " ");
-    let group = match parts.as_slice() {
-        [] => String::new(),
-        [.., last] if *last != "gear_pair" => format!("{}: ", capitalised(&words(last))),
-        _ => String::new(),
-    };
-    let name = if group.is_empty() {
-        capitalised(&words(leaf))
-    } else {
-        words(leaf)
-    };
-    match unit {
-        Some(u) => format!("{group}{name} ({u})"),
-        None => format!("{group}{name}"),
-    }
-}
-
-fn capitalised(s: &str) -> String {
-    let mut c = s.chars();
-    match c.next() {
-        Some(f) => f.to_uppercase().chain(c).collect(),
-        None => String::new(),
-    }
-}
-
-/// A value as written in YAML, for people: numbers without float noise, lists as ranges, words
-/// without underscores.
-fn field_value(v: &str) -> String {
-    // the shortest form that reads back as the value written
-    let short = |x: f64| -> String {
-        (1..=6)
-            .map(|d| format::sig(x, d))
-            .find(|t| {
-                t.parse::<f64>()
-                    .is_ok_and(|y| (y - x).abs() <= 1e-9 * x.abs())
-            })
-            .unwrap_or_else(|| format::sig(x, 6))
-    };
-    if let Ok(x) = v.trim().parse::<f64>() {
-        return short(x);
-    }
-    let items: Vec<&str> = v
-        .split("- ")
-        .map(str::trim)
-        .filter(|p| !p.is_empty())
-        .collect();
-    if v.trim_start().starts_with("- ") && items.iter().all(|p| p.parse::<f64>().is_ok()) {
-        return items
-            .iter()
-            .map(|p| short(p.parse().unwrap_or(f64::NAN)))
-            .collect::<Vec<_>>()
-            .join("–");
-    }
-    v.replace('_', " ")
-}
-
-fn rows_of_parameters(e: &ExperimentResult) -> Vec<RowView> {
-    e.parameters
-        .iter()
-        .map(|p| RowView {
-            field: field_name(&p.field),
-            value: field_value(&p.value),
-            origin: p.origin.clone(),
-            meaning: String::new(),
-        })
-        .collect()
-}
-
-fn rows_of_assumptions(e: &ExperimentResult) -> Vec<RowView> {
-    e.assumptions
-        .iter()
-        .map(|a| RowView {
-            field: field_name(&a.field),
-            value: field_value(&a.value),
-            origin: String::new(),
-            meaning: a.meaning.clone(),
-        })
-        .collect()
-}
-
-/// The rows every list holds (in the first list's order).
-fn common(lists: &[Vec<RowView>]) -> Vec<RowView> {
-    match lists.split_first() {
-        Some((first, rest)) => first
-            .iter()
-            .filter(|r| rest.iter().all(|l| l.contains(r)))
-            .cloned()
-            .collect(),
-        None => Vec::new(),
-    }
-}
-
-fn experiment_view(
-    n: usize,
-    e: &ExperimentResult,
-    svgs: &[String],
-    shared: (&[RowView], &[RowView]),
-    printed: &mut Printed,
-) -> ExperimentView {
-    let grid = super::in_panel_grid(&e.figures);
-    let mut figures: Vec<FigureView> = e
-        .figures
+/// The figures of an experiment, numbered "Figure n.k", with their grid of panels marked.
+fn figure_views(n: usize, e: &ExperimentResult, svgs: &[String], grid: &[bool]) -> Vec<FigureView> {
+    e.figures
         .iter()
         .zip(svgs)
         .enumerate()
@@ -633,7 +281,18 @@ fn experiment_view(
             in_grid: grid[k],
             matrix: None,
         })
-        .collect();
+        .collect()
+}
+
+fn experiment_view(
+    n: usize,
+    e: &ExperimentResult,
+    svgs: &[String],
+    shared: (&[RowView], &[RowView]),
+    printed: &mut Printed,
+) -> ExperimentView {
+    let grid = super::in_panel_grid(&e.figures);
+    let mut figures = figure_views(n, e, svgs, &grid);
     // the paper's printed numbers under the last panel of their figure
     let matrices = number_matrices(e, &figures);
     for (panel, m) in &matrices {
@@ -708,29 +367,7 @@ fn experiment_view(
             .map(|c| number_view(c, figure_href(&c.paper_figure)))
             .collect(),
         number_matrices: matrices.into_iter().map(|(_, m)| m).collect(),
-        claims: e
-            .claims
-            .iter()
-            .filter(|c| c.number.is_none())
-            .map(|c| {
-                let tag = c.paper_figure.as_ref().map(|p| format!("(Fig. {p})"));
-                ClaimView {
-                    // the statement names its figure already in most claims
-                    paper_figure: tag
-                        .filter(|t| !c.statement.contains(t.as_str()))
-                        .and(c.paper_figure.clone()),
-                    statement: c.statement.clone(),
-                    figure_href: figure_href(&c.paper_figure),
-                    paper_value: c.paper_value.clone(),
-                    observed: c.observed.clone(),
-                    observed_short: (c.observed.chars().count() > 200).then(|| {
-                        let cut: String = c.observed.chars().take(140).collect();
-                        format!("{}…", &cut[..cut.rfind(' ').unwrap_or(cut.len())])
-                    }),
-                    verdict: verdict_word(c.verdict),
-                }
-            })
-            .collect(),
+        claims: claim_views(e, &figure_href),
         assumptions: rows_of_assumptions(e)
             .into_iter()
             .filter(|r| !shared_assumptions.contains(r))
