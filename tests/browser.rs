@@ -46,7 +46,7 @@ const MEASURE: &str = r#"<script>
       });
     });
   });
-  document.querySelectorAll('td.num').forEach(function (td) {
+  document.querySelectorAll('td.num, table.v td:not(.t)').forEach(function (td) {
     r.numbers++;
     var range = document.createRange();
     range.selectNodeContents(td);
@@ -62,8 +62,15 @@ const MEASURE: &str = r#"<script>
   r.jargon = (text.match(/.{0,40}(\bspec\b|\[U\]|\b[a-z]+_[a-z_]+\.[a-z_]+\b).{0,20}/g) || []);
   var pre = document.createElement('pre');
   pre.id = 'measure';
+  // the time to here (the page parsed and laid out) and, once it fires, to the load event:
+  // recorded as information only, never asserted
+  r.parsedMs = Math.round(performance.now());
   pre.textContent = JSON.stringify(r);
   document.body.appendChild(pre);
+  window.addEventListener('load', function () {
+    r.loadMs = Math.round(performance.now());
+    pre.textContent = JSON.stringify(r);
+  });
 })();
 </script>"#;
 
@@ -164,6 +171,13 @@ fn chromium_lays_out_the_whole_report_at_desktop_width() {
     let dom = String::from_utf8_lossy(&o.stdout);
     let m = measurements(&dom);
     let n = |k: &str| m[k].as_f64().unwrap();
+    // information for the reader of the test log (not assertions: speed is not tested)
+    eprintln!(
+        "index.html: {} bytes; headless Chromium at {WIDTH} px: parsed and laid out in {} ms, load event at {} ms",
+        html.len(),
+        m["parsedMs"],
+        m["loadMs"]
+    );
     assert_eq!(n("innerWidth"), WIDTH as f64, "window width: {m}");
     assert!(
         n("scrollWidth") <= n("innerWidth"),

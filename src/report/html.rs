@@ -190,11 +190,11 @@ fn cells(t: &Table) -> Vec<Vec<CellView>> {
                 .map(|c| match c {
                     Cell::Number(v) => CellView {
                         text: format::num(*v),
-                        class: "num",
+                        class: "",
                     },
                     Cell::Text(s) => CellView {
                         text: s.clone(),
-                        class: "text",
+                        class: "t",
                     },
                 })
                 .collect()

@@ -17,6 +17,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 mod axes;
+mod compact;
 mod legend;
 mod series;
 
@@ -121,7 +122,9 @@ pub fn render_placed(fig: &Figure, place: Placement) -> Result<String, String> {
         w = frame.w,
         h = frame.h,
     ));
-    svg.push_str("<style>.data *{vector-effect:non-scaling-stroke}</style>\n");
+    svg.push_str(
+        "<style>.fig text{font-family:sans-serif}.data *{vector-effect:non-scaling-stroke}</style>\n",
+    );
     for (class, body) in [("axes", &axes), ("xt", &xt)] {
         svg.push_str(&format!("<g class=\"{class}\">\n{body}</g>\n"));
     }
@@ -143,6 +146,16 @@ fn layer(
     h: u32,
     draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
 ) -> Result<String, String> {
+    layer_of(w, h, true, draw)
+}
+
+/// [`layer`], keeping two-point polylines as they are when `segments` is false (data layers).
+fn layer_of(
+    w: u32,
+    h: u32,
+    segments: bool,
+    draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
+) -> Result<String, String> {
     let mut buf = String::new();
     {
         let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
@@ -150,7 +163,10 @@ fn layer(
         root.present().map_err(|e| e.to_string())?;
     }
     let body = buf.split_once(">\n").map(|(_, b)| b).unwrap_or("");
-    Ok(body.strip_suffix("</svg>\n").unwrap_or(body).to_string())
+    Ok(compact::compact(
+        body.strip_suffix("</svg>\n").unwrap_or(body),
+        segments,
+    ))
 }
 
 /// A number for an SVG attribute: round-trips, no exponent noise beyond what `f64` prints.
@@ -391,7 +407,9 @@ impl Frame {
         let (dw, dh) = self.data_size();
         let mut out = String::new();
         for (s, look) in fig.series.iter().zip(&self.looks) {
-            let body = layer(dw, dh, |root| self.draw_series_on(root, s, look.colour))?;
+            let body = layer_of(dw, dh, false, |root| {
+                self.draw_series_on(root, s, look.colour)
+            })?;
             let dash = match s.style {
                 SeriesStyle::Dashed => " stroke-dasharray=\"8 5\"",
                 SeriesStyle::Envelope => " stroke-dasharray=\"5 4\"",

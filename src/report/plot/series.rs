@@ -4,8 +4,9 @@
 use super::*;
 
 /// Min/max decimation of a uniformly ordered series to about `columns` pixel columns: the lowest
-/// and highest point of every column, or only its first point where the column spans no more
-/// than `tolerance` (a smooth curve needs one point per column).
+/// and highest point of every column, or only its first point where the line from it to the next
+/// column's first point already spans the column's values within `tolerance` (a smooth or
+/// monotone stretch needs one point per column; a peak keeps its extremes).
 pub(super) fn decimate(
     x: &[f64],
     y: &[f64],
@@ -19,11 +20,12 @@ pub(super) fn decimate(
         .filter(|(x, y)| x.is_finite() && y.is_finite() && **x >= range[0] && **x <= range[1])
         .map(|(a, b)| (*a, *b))
         .collect();
-    if pts.len() <= 2 * columns {
+    if pts.len() <= columns {
         return pts;
     }
     let width = (range[1] - range[0]) / columns as f64;
-    let mut out = Vec::with_capacity(2 * columns + 2);
+    // per column: its first, lowest and highest point
+    let mut cols: Vec<[usize; 3]> = Vec::with_capacity(columns + 1);
     let mut i = 0;
     while i < pts.len() {
         let col = ((pts[i].0 - range[0]) / width).floor();
@@ -38,14 +40,21 @@ pub(super) fn decimate(
             }
             j += 1;
         }
-        if pts[hi].1 - pts[lo].1 <= tolerance {
-            out.push(pts[i]);
-        } else {
-            let (a, b) = if lo <= hi { (lo, hi) } else { (hi, lo) };
-            out.push(pts[a]);
-            out.push(pts[b]);
-        }
+        cols.push([i, lo, hi]);
         i = j;
+    }
+    let last = pts.len() - 1;
+    let mut out = Vec::with_capacity(2 * columns + 2);
+    for (k, &[first, lo, hi]) in cols.iter().enumerate() {
+        let a = pts[first].1;
+        let b = cols.get(k + 1).map_or(pts[last].1, |c| pts[c[0]].1);
+        if pts[lo].1 >= a.min(b) - tolerance && pts[hi].1 <= a.max(b) + tolerance {
+            out.push(pts[first]);
+        } else {
+            let (p, q) = if lo <= hi { (lo, hi) } else { (hi, lo) };
+            out.push(pts[p]);
+            out.push(pts[q]);
+        }
     }
     // the last point, so that the curve reaches the end of its range
     if out.last() != pts.last() {
