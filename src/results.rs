@@ -134,6 +134,10 @@ pub struct Figure {
     pub annotations: Vec<Annotation>,
     /// Lines printed under the figure (e.g. the eight indicators under each Fig. 22 panel).
     pub notes: Vec<String>,
+    /// An x band (display units) that the figure shades and repeats zoomed in below the plot:
+    /// the band whose peaks a claim counts.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub highlight: Option<[f64; 2]>,
 }
 
 /// A table cell: a number (display units) or text.
@@ -182,6 +186,8 @@ pub struct Table {
 pub enum Verdict {
     Agrees,
     Differs,
+    /// Differs only by steps inside the noise band (docs/model.md §5.4).
+    WithinNoise,
 }
 
 /// One of the paper's claims, checked against our numbers.

@@ -510,7 +510,7 @@ pub fn render(
         doi_href: format!("https://doi.org/{DOI}"),
         intro: vec![
             "Every number on this page is computed from the experiment files in experiments/: involute geometry and contact analysis → potential-energy mesh stiffness of cracked teeth (replacing the paper's SolidWorks study) → six-DOF dynamics with tooth friction, RK4 at the sample rate → noise, residual, indicators and spectra.".into(),
-            "Figures state the paper figure they correspond to. The scorecards compare our values with what the paper prints or claims; a claim that does not reproduce is shown as differing, with our numbers. Modelling choices the paper leaves open are listed in the appendix and, where a section changes them, in that section.".into(),
+            format!("Figures state the paper figure they correspond to. The scorecards compare our values with what the paper prints or claims; a claim that does not reproduce is shown as differing, with our numbers. A trend claim is “within noise” when every step against its trend is smaller than twice the standard deviation of that same step over {} draws of the noise (the experiment's seed and the next ones; the simulated signals unchanged): one rule for every claim, never tuned per claim. Modelling choices the paper leaves open are listed in the appendix and, where a section changes them, in that section.", crate::study::NOISE_BAND_SEEDS),
             "Time signals and spectra: hover for the values under the pointer, drag across a plot to zoom in, double-click to zoom out.".into(),
         ],
         score: format!(

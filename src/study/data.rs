@@ -3,7 +3,7 @@
 //! read from here.
 
 use super::error::StudyError;
-use super::metric::{Metric, MetricSource, ScalarMetric, SignalKind};
+use super::metric::{Metric, MetricSource, Quantity, ScalarMetric, SignalKind};
 use super::needs::Needs;
 use crate::contact::{self, ContactAnalysis, Fig5Cases, Fig5Study};
 use crate::dynamics::{self, Response};
@@ -147,6 +147,8 @@ pub struct StudyData<'a> {
     pub contacts: Vec<(u32, ContactAnalysis)>,
     /// Fig. 5 studies, in the order asked.
     pub ratio_studies: Vec<(Fig5Cases, Fig5Study)>,
+    /// The indicators under re-drawn noise seeds, drawn when a claim asks.
+    pub noise_band: super::noise_band::NoiseBand,
 }
 
 impl<'a> StudyData<'a> {
@@ -164,6 +166,7 @@ impl<'a> StudyData<'a> {
             analyzer: None,
             contacts: Vec::new(),
             ratio_studies: Vec::new(),
+            noise_band: super::noise_band::NoiseBand::new(exp.sweeps.len()),
         };
         let err = |e: contact::ContactError| StudyError::Contact(e.to_string());
         for &(_, steps) in &needs.contacts {
@@ -481,6 +484,17 @@ impl MetricSource for StudyData<'_> {
                 Some(largest_drop(row.first()?, row.get(case)?))
             }
         }
+    }
+
+    fn noise_values(
+        &self,
+        sw: usize,
+        c: usize,
+        s: SignalKind,
+        m: Metric,
+        q: Quantity,
+    ) -> Option<Vec<f64>> {
+        self.noise_band.values(self, sw, c, s, m, q)
     }
 
     fn case_count(&self, sweep: usize) -> usize {

@@ -241,6 +241,19 @@ pub trait MetricSource {
     ) -> Option<usize>;
     fn scalar(&self, metric: ScalarMetric) -> Option<f64>;
 
+    /// The metric as quantity `q` under each seed of the noise band (`study::noise_band`);
+    /// None where it has none (metrics other than indicators).
+    fn noise_values(
+        &self,
+        _sweep: usize,
+        _case: usize,
+        _signal: SignalKind,
+        _metric: Metric,
+        _q: Quantity,
+    ) -> Option<Vec<f64>> {
+        None
+    }
+
     /// A metric as the requested quantity, relative to the healthy case 0 of its sweep
     /// ([`Quantity::apply`]).
     fn quantity(

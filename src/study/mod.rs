@@ -9,11 +9,13 @@ mod data;
 mod error;
 mod metric;
 mod needs;
+mod noise_band;
 mod outputs;
 mod plan;
 mod preflight;
 
 pub use error::StudyError;
+pub use noise_band::SEEDS as NOISE_BAND_SEEDS;
 
 use crate::experiment::{self, Experiment, InputError};
 use crate::format;

@@ -54,32 +54,38 @@ pub(super) struct ClaimView {
 }
 
 pub(super) fn score(claims: &[Claim]) -> String {
-    let agree = claims
-        .iter()
-        .filter(|c| c.verdict == Verdict::Agrees)
-        .count();
+    let count = |v: Verdict| claims.iter().filter(|c| c.verdict == v).count();
+    let noise = count(Verdict::WithinNoise);
     if claims.is_empty() {
         "no claims checked".into()
     } else {
         format!(
-            "{agree} of {} claims agree, {} differ",
+            "{} of {} claims agree, {}{} differ",
+            count(Verdict::Agrees),
             claims.len(),
-            claims.len() - agree
+            if noise > 0 {
+                format!("{noise} within noise, ")
+            } else {
+                String::new()
+            },
+            count(Verdict::Differs)
         )
     }
 }
 
-/// "17 of 30 reproduce": how many of the claims agree.
+/// "17 of 30 reproduce, 4 within noise": how many of the claims agree (and how many fail only
+/// inside the noise band).
 pub(super) fn score_of<'a>(claims: impl Iterator<Item = &'a Claim>, agree_word: &str) -> String {
-    let (mut n, mut agree) = (0, 0);
+    let (mut n, mut agree, mut noise) = (0, 0, 0);
     for c in claims {
         n += 1;
         agree += usize::from(c.verdict == Verdict::Agrees);
+        noise += usize::from(c.verdict == Verdict::WithinNoise);
     }
-    if n == 0 {
-        String::new()
-    } else {
-        format!("{agree} of {n} {agree_word}")
+    match (n, noise) {
+        (0, _) => String::new(),
+        (_, 0) => format!("{agree} of {n} {agree_word}"),
+        _ => format!("{agree} of {n} {agree_word}, {noise} within noise"),
     }
 }
 
@@ -142,6 +148,7 @@ pub(super) fn verdict_word(v: Verdict) -> &'static str {
     match v {
         Verdict::Agrees => "agrees",
         Verdict::Differs => "differs",
+        Verdict::WithinNoise => "within noise",
     }
 }
 

@@ -18,10 +18,12 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 mod axes;
 mod compact;
+mod inset;
 mod legend;
 mod series;
 
 use axes::*;
+use inset::INSET_H;
 use legend::*;
 use series::*;
 
@@ -104,6 +106,7 @@ pub fn render_placed(fig: &Figure, place: Placement) -> Result<String, String> {
     let data = frame.data_layer(fig).map_err(e)?;
     let notes = layer(frame.w, frame.h, |root| frame.draw_annotations(root, fig)).map_err(e)?;
     let legend = layer(frame.w, frame.h, |root| frame.draw_legend(root)).map_err(e)?;
+    let inset = layer(frame.w, frame.h, |root| frame.draw_inset(root, fig)).map_err(e)?;
     let [px0, py0, px1, py1] = frame.plot;
     let (pw, ph) = (px1 - px0, py1 - py0);
     let zoom = if frame.zoomable {
@@ -131,7 +134,7 @@ pub fn render_placed(fig: &Figure, place: Placement) -> Result<String, String> {
     svg.push_str(&format!(
         "<svg class=\"data\" x=\"{px0}\" y=\"{py0}\" width=\"{pw}\" height=\"{ph}\" viewBox=\"0 0 {dw} {dh}\" preserveAspectRatio=\"none\">\n{data}</svg>\n"
     ));
-    for (class, body) in [("notes", &notes), ("legend", &legend)] {
+    for (class, body) in [("notes", &notes), ("legend", &legend), ("inset", &inset)] {
         if !body.trim().is_empty() {
             svg.push_str(&format!("<g class=\"{class}\">\n{body}</g>\n"));
         }
@@ -195,6 +198,10 @@ struct Frame {
     looks: Vec<Look>,
     legend: Vec<Vec<Entry>>,
     zoomable: bool,
+    /// The highlighted x band of a signal or spectrum, drawn zoomed in below the plot, and the
+    /// height (px) that zoom takes (0 without one).
+    inset: Option<[f64; 2]>,
+    inset_h: u32,
 }
 
 impl Frame {
@@ -281,7 +288,11 @@ impl Frame {
         } else {
             place.height - 60
         };
-        let h = head + body_h;
+        let inset = fig
+            .highlight
+            .filter(|b| fig.kind == FigureKind::Spectrum && b[1] > b[0]);
+        let inset_h = if inset.is_some() { INSET_H } else { 0 };
+        let h = head + body_h + inset_h;
         let mut frame = Frame {
             w,
             h,
@@ -303,6 +314,8 @@ impl Frame {
             looks,
             legend,
             zoomable: matches!(fig.kind, FigureKind::TimeSeries | FigureKind::Spectrum),
+            inset,
+            inset_h,
         };
         frame.plot = frame.plot_box();
         frame
@@ -314,6 +327,7 @@ impl Frame {
         root: &DrawingArea<SVGBackend<'b>, Shift>,
     ) -> Result<Chart<'a, 'b>, String> {
         let (_, body) = root.split_vertically(self.head);
+        let (body, _) = body.split_vertically(self.h - self.head - self.inset_h);
         ChartBuilder::on(&body)
             .margin_left(14)
             .margin_right(20)
@@ -405,7 +419,7 @@ impl Frame {
     /// dash pattern on their group (not hundreds of dash segments).
     fn data_layer(&self, fig: &Figure) -> Result<String, String> {
         let (dw, dh) = self.data_size();
-        let mut out = String::new();
+        let mut out = self.band_shade();
         for (s, look) in fig.series.iter().zip(&self.looks) {
             let body = layer_of(dw, dh, false, |root| {
                 self.draw_series_on(root, s, look.colour)
@@ -561,6 +575,7 @@ mod tests {
             series,
             annotations: vec![],
             notes: vec![],
+            highlight: None,
         }
     }
 

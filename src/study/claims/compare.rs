@@ -1,6 +1,6 @@
 //! `compare`: a metric of one sweep compared with another sweep, case by case.
 
-use super::kind::{ClaimKind, Head, Parsed, Relation, need_metrics, signal};
+use super::kind::{ClaimKind, Head, Parsed, Relation, need_metrics, signal, sweep_words, words};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::study::metric::{self, Metric, MetricSource, SignalKind};
@@ -50,7 +50,13 @@ impl ClaimKind for Compare {
             Relation::Greater => ">",
             Relation::Less => "<",
         };
-        Ok(head.one(check, || format!("{} {op} {}", raw.left, raw.right)))
+        let (a, b) = (sweep_words(cx, check.left), sweep_words(cx, check.right));
+        let op = match op {
+            ">" => "higher",
+            _ => "lower",
+        };
+        let m = words(check.metric);
+        Ok(head.one(check, || format!("{m} {op} in {a} than in {b}")))
     }
 
     fn needs(&self, n: &mut Needs) {

@@ -1,6 +1,6 @@
 //! `constant`: a metric stays constant within a tolerance over a range of cases.
 
-use super::kind::{ClaimKind, Head, Parsed, list, need_metrics, series, signal};
+use super::kind::{ClaimKind, Head, Parsed, list, need_metrics, series, signal, words};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
@@ -45,7 +45,8 @@ impl ClaimKind for Constant {
             to_case: b,
             tolerance: cx.tolerance(Some(raw.tolerance_percent), "tolerance_percent")?,
         };
-        Ok(head.one(check, || format!("{} constant", raw.metric)))
+        let metric = words(check.metric);
+        Ok(head.one(check, || format!("{metric} stays constant")))
     }
 
     fn needs(&self, n: &mut Needs) {

@@ -58,7 +58,13 @@ impl ClaimKind for Fit {
             min_r2: raw.min_r2,
             from_case: a,
         };
-        Ok(head.one(check, || format!("degree-{degree} trend")))
+        let shape = match degree {
+            1 => "a straight line".to_string(),
+            2 => "a quadratic".to_string(),
+            3 => "a cubic".to_string(),
+            d => format!("a polynomial of degree {d}"),
+        };
+        Ok(head.one(check, || format!("{shape} over the cases")))
     }
 
     fn needs(&self, n: &mut Needs) {

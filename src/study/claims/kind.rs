@@ -60,6 +60,47 @@ pub trait ClaimKind: Sized {
     fn number(&self, _src: &dyn MetricSource) -> Option<ClaimNumber> {
         None
     }
+    /// For a claim that does not hold: the evidence that it fails only by steps inside the
+    /// noise band ([`noise_step`]), or None (trend kinds implement it; the others never are
+    /// within noise).
+    fn within_noise(&self, _src: &dyn MetricSource) -> Option<String> {
+        None
+    }
+}
+
+/// A step of a metric between two cases and its noise band.
+pub struct NoiseStep {
+    /// The step `b − a` of the reported values.
+    pub step: f64,
+    /// Twice the standard deviation of the same step over the noise band's seeds.
+    pub band: f64,
+}
+
+impl NoiseStep {
+    /// The rule, one for every claim (docs/model.md §5.4): a step is within noise when it is
+    /// smaller than twice the standard deviation of that step over the re-drawn seeds.
+    pub fn within(&self) -> bool {
+        self.step.abs() < self.band
+    }
+}
+
+/// The step of metric `m` from case `a` to case `b` and its noise band; None when the metric
+/// has no noise band.
+pub fn noise_step(
+    src: &dyn MetricSource,
+    sweep: usize,
+    signal: SignalKind,
+    m: Metric,
+    q: Quantity,
+    (a, b): (usize, usize),
+) -> Option<NoiseStep> {
+    let va = src.noise_values(sweep, a, signal, m, q)?;
+    let vb = src.noise_values(sweep, b, signal, m, q)?;
+    let sigma = crate::study::noise_band::step_sigma(&va, &vb)?;
+    Some(NoiseStep {
+        step: src.quantity(sweep, b, signal, m, q)? - src.quantity(sweep, a, signal, m, q)?,
+        band: 2.0 * sigma,
+    })
 }
 
 /// Comparison relation.
@@ -111,4 +152,34 @@ pub fn list(v: &[f64]) -> String {
         .map(|x| format::num(*x))
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+/// A metric in plain words for the scorecard's "Paper" column: the paper's indicator labels
+/// ("RMS", "KU"), the other metrics described.
+pub fn words(m: Metric) -> &'static str {
+    match m {
+        Metric::Indicator(_) => m.label(),
+        Metric::SpectralPeak => "the spectral peak",
+        Metric::MinMeshForce => "the smallest mesh force",
+        Metric::KtMin => "the minimum of K_T",
+        Metric::KtMean => "the mean of K_T",
+        Metric::KtMax => "the maximum of K_T",
+        Metric::KtMaxDrop => "the largest drop of K_T",
+    }
+}
+
+/// Metrics in plain words: "RMS, KU and SF".
+pub fn words_list(ms: &[Metric]) -> String {
+    let w: Vec<&str> = ms.iter().map(|m| words(*m)).collect();
+    match w.split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} and {last}", rest.join(", ")),
+        Some((last, _)) => last.to_string(),
+        None => String::new(),
+    }
+}
+
+/// A sweep in plain words: its label up to the first colon ("Scenario 2"), or the whole label.
+pub fn sweep_words(cx: &ItemCheck, sweep: usize) -> String {
+    let label = &cx.exp.sweeps[sweep].label;
+    label.split(':').next().unwrap_or(label).trim().to_string()
 }

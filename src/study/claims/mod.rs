@@ -48,6 +48,9 @@ macro_rules! registry {
             fn number(&self, src: &dyn MetricSource) -> Option<ClaimNumber> {
                 match self { $(Check::$ty(k) => k.number(src),)* }
             }
+            fn within_noise(&self, src: &dyn MetricSource) -> Option<String> {
+                match self { $(Check::$ty(k) => k.within_noise(src),)* }
+            }
         }
     };
 }
@@ -131,22 +134,31 @@ pub fn parse_all(exp: &Experiment) -> Result<Vec<ClaimSpec>, InputError> {
 
 const MISSING: &str = "not available (the metric could not be computed for these cases)";
 
-/// Decides one claim.
+/// Decides one claim: it agrees, or it differs, or it differs only by steps inside the noise
+/// band (within noise, docs/model.md §5.4).
 pub fn evaluate(spec: &ClaimSpec, src: &dyn MetricSource) -> Claim {
-    let (observed, ok) = spec
+    let (mut observed, ok) = spec
         .check
         .decide(src)
         .unwrap_or_else(|| (MISSING.to_string(), false));
+    let noise = if ok {
+        None
+    } else {
+        spec.check.within_noise(src)
+    };
+    if let Some(n) = &noise {
+        observed = format!("{observed}; {n}");
+    }
     Claim {
         id: spec.id.clone(),
         statement: spec.statement.clone(),
         paper_figure: spec.paper_figure.clone(),
         paper_value: spec.paper_value.clone(),
         observed,
-        verdict: if ok {
-            Verdict::Agrees
-        } else {
-            Verdict::Differs
+        verdict: match (ok, noise) {
+            (true, _) => Verdict::Agrees,
+            (false, Some(_)) => Verdict::WithinNoise,
+            (false, None) => Verdict::Differs,
         },
         number: spec.check.number(src),
     }

@@ -1,6 +1,6 @@
 //! `monotonic`: the metrics rise (or fall) monotonically over a range of cases.
 
-use super::kind::{ClaimKind, Head, Parsed, need_metrics, series, signal};
+use super::kind::{ClaimKind, Head, Parsed, need_metrics, noise_step, series, signal, words_list};
 use crate::format;
 use crate::experiment::{InputError, ItemCheck};
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
@@ -60,7 +60,8 @@ impl ClaimKind for Monotonic {
             to_case: b,
             tolerance: cx.tolerance(raw.tolerance_percent, "tolerance_percent")?,
         };
-        Ok(head.one(check, || format!("{} {word}", raw.metrics.join(", "))))
+        let metrics = words_list(&check.metrics);
+        Ok(head.one(check, || format!("{metrics} {word}")))
     }
 
     fn needs(&self, n: &mut Needs) {
@@ -80,14 +81,7 @@ impl ClaimKind for Monotonic {
                 Quantity::Value,
                 self.from_case..=self.to_case,
             )?;
-            // a step counts as a violation when it goes the wrong way by more than the tolerance
-            let bad = v.windows(2).position(|w| {
-                let allowed = self.tolerance * w[0].abs();
-                match self.direction {
-                    Direction::Increasing => w[1] < w[0] - allowed,
-                    Direction::Decreasing => w[1] > w[0] + allowed,
-                }
-            });
+            let bad = self.against(&v).first().copied();
             match bad {
                 None => holds.push(m.label().to_string()),
                 Some(k) => against.push(format!(
@@ -107,5 +101,56 @@ impl ClaimKind for Monotonic {
             parts.push(format!("monotonic: {}", holds.join(", ")));
         }
         Some((parts.join("; "), against.is_empty()))
+    }
+
+    /// Within noise when every step against the trend, of every metric, lies inside its noise
+    /// band; the evidence lists each step beside its band (in % of the value it starts from).
+    fn within_noise(&self, src: &dyn MetricSource) -> Option<String> {
+        let mut steps = Vec::new();
+        for &m in &self.metrics {
+            let range = self.from_case..=self.to_case;
+            let v = series(src, self.sweep, self.signal, m, Quantity::Value, range)?;
+            for k in self.against(&v) {
+                let cases = (self.from_case + k, self.from_case + k + 1);
+                let n = noise_step(src, self.sweep, self.signal, m, Quantity::Value, cases)?;
+                if !n.within() {
+                    return None;
+                }
+                let pc = |x: f64| 100.0 * x / v[k].abs().max(f64::MIN_POSITIVE);
+                steps.push(format!(
+                    "{} case {} → {}: {} against ±{} %",
+                    m.label(),
+                    cases.0,
+                    cases.1,
+                    format::percent(pc(n.step)),
+                    format::sig(pc(n.band), 2)
+                ));
+            }
+        }
+        (!steps.is_empty()).then(|| {
+            format!(
+                "every step against the trend lies inside the noise band (2σ of the step over {} noise seeds): {}",
+                crate::study::noise_band::SEEDS,
+                steps.join(", ")
+            )
+        })
+    }
+}
+
+impl Monotonic {
+    /// The steps (index k: case k → k + 1 of the range) that go the wrong way by more than the
+    /// tolerance.
+    fn against(&self, v: &[f64]) -> Vec<usize> {
+        v.windows(2)
+            .enumerate()
+            .filter(|(_, w)| {
+                let allowed = self.tolerance * w[0].abs();
+                match self.direction {
+                    Direction::Increasing => w[1] < w[0] - allowed,
+                    Direction::Decreasing => w[1] > w[0] + allowed,
+                }
+            })
+            .map(|(k, _)| k)
+            .collect()
     }
 }

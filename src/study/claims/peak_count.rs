@@ -41,7 +41,9 @@ impl ClaimKind for PeakCount {
             band,
             cases: cx.cases(s, &raw.cases, "cases")?,
         };
-        Ok(head.one(check, || "peaks = cracked teeth".into()))
+        Ok(head.one(check, || {
+            "as many peaks as cracked teeth".into()
+        }))
     }
 
     fn needs(&self, n: &mut Needs) {

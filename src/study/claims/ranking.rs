@@ -1,6 +1,6 @@
 //! `ranking`: one metric ranks first (largest or smallest) among candidates.
 
-use super::kind::{ClaimKind, Head, Parsed, need_metrics, signal};
+use super::kind::{ClaimKind, Head, Parsed, need_metrics, signal, words};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
@@ -89,7 +89,8 @@ impl ClaimKind for Ranking {
             from_case: a,
             to_case: b,
         };
-        Ok(head.one(check, || format!("{} is the {word} sensitive", raw.expected)))
+        let expected = metric::metric(cx, &raw.expected, "expected").map_or(raw.expected.clone(), |m| words(m).to_string());
+        Ok(head.one(check, || format!("{expected} is the {word} sensitive")))
     }
 
     fn needs(&self, n: &mut Needs) {

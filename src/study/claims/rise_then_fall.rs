@@ -1,7 +1,7 @@
 //! `rise_then_fall`: the metrics first rise and then fall: the maximum lies strictly inside the
 //! case range.
 
-use super::kind::{ClaimKind, Head, Parsed, need_metrics, series, signal};
+use super::kind::{ClaimKind, Head, Parsed, need_metrics, series, signal, words_list};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::study::metric::{self, Metric, MetricSource, Quantity, SignalKind};
@@ -46,9 +46,8 @@ impl ClaimKind for RiseThenFall {
             metrics: metric::metrics(cx, &raw.metrics, "metrics")?,
             from_case: a,
         };
-        Ok(head.one(check, || {
-            format!("{} rise, then fall", raw.metrics.join(", "))
-        }))
+        let metrics = words_list(&check.metrics);
+        Ok(head.one(check, || format!("{metrics} rise, then fall")))
     }
 
     fn needs(&self, n: &mut Needs) {

@@ -1,6 +1,6 @@
 //! `slope`: the least-squares slope of a metric is larger in one sweep than in another.
 
-use super::kind::{ClaimKind, Head, Parsed, list, need_metrics, series, signal};
+use super::kind::{ClaimKind, Head, Parsed, list, need_metrics, series, signal, sweep_words};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::numerics::polyfit;
@@ -40,9 +40,8 @@ impl ClaimKind for Slope {
             metric: metric::metric(cx, &raw.metric, "metric")?,
             quantity: raw.quantity.unwrap_or(Quantity::PercentChange),
         };
-        Ok(head.one(check, || {
-            format!("{} steeper than {}", raw.steeper, raw.than)
-        }))
+        let (a, b) = (sweep_words(cx, check.steeper), sweep_words(cx, check.than));
+        Ok(head.one(check, || format!("steeper in {a} than in {b}")))
     }
 
     fn needs(&self, n: &mut Needs) {

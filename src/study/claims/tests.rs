@@ -198,3 +198,74 @@ fn fits_and_scalars() {
     assert_eq!(claim(s(1.63, 0.005)), Verdict::Agrees);
     assert_eq!(claim(s(1.5, 0.005)), Verdict::Differs);
 }
+
+/// [`Fake`] with a noise band: each case's value under seed k scattered by `amp` (a different
+/// pattern per case, so that steps scatter too).
+struct Noisy(f64);
+
+impl MetricSource for Noisy {
+    fn value(&self, s: usize, c: usize, sig: SignalKind, m: Metric) -> Option<f64> {
+        Fake.value(s, c, sig, m)
+    }
+    fn noise_values(
+        &self,
+        s: usize,
+        c: usize,
+        sig: SignalKind,
+        m: Metric,
+        q: Quantity,
+    ) -> Option<Vec<f64>> {
+        let v = self.quantity(s, c, sig, m, q)?;
+        Some(
+            (0..10)
+                .map(|k| v + self.0 * (((k * 7 + c * 3) % 5) as f64 - 2.0))
+                .collect(),
+        )
+    }
+    fn case_count(&self, s: usize) -> usize {
+        Fake.case_count(s)
+    }
+    fn x(&self, s: usize, c: usize) -> f64 {
+        Fake.x(s, c)
+    }
+    fn sweep_id(&self, _s: usize) -> &str {
+        "s"
+    }
+    fn cracked_teeth(&self, s: usize, c: usize) -> usize {
+        Fake.cracked_teeth(s, c)
+    }
+    fn peak_count(&self, s: usize, c: usize, sig: SignalKind, b: [f64; 2]) -> Option<usize> {
+        Fake.peak_count(s, c, sig, b)
+    }
+    fn scalar(&self, m: ScalarMetric) -> Option<f64> {
+        Fake.scalar(m)
+    }
+}
+
+#[test]
+fn a_trend_failing_only_inside_the_noise_band_is_within_noise() {
+    // Peak 1, 3, 2, 1.5: two steps against a rise (−1 and −0.5)
+    let spec = |check| ClaimSpec {
+        id: "c".into(),
+        statement: "s".into(),
+        paper_figure: None,
+        paper_value: String::new(),
+        check,
+        item: 0,
+    };
+    let rise = || mono(vec![PEAK], Direction::Increasing);
+    let wide = evaluate(&spec(rise()), &Noisy(1.0));
+    assert_eq!(wide.verdict, Verdict::WithinNoise, "{}", wide.observed);
+    assert!(wide.observed.contains("noise band"), "{}", wide.observed);
+    // a narrow band: the same steps differ
+    assert_eq!(
+        evaluate(&spec(rise()), &Noisy(0.01)).verdict,
+        Verdict::Differs
+    );
+    // no band at all (the plain fake): differs; a claim that holds stays agreeing
+    assert_eq!(claim(rise()), Verdict::Differs);
+    assert_eq!(
+        evaluate(&spec(mono(vec![KU], Direction::Increasing)), &Noisy(1.0)).verdict,
+        Verdict::Agrees
+    );
+}

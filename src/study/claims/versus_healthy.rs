@@ -1,6 +1,6 @@
 //! `versus_healthy`: metrics at some cases relative to the healthy case 0.
 
-use super::kind::{ClaimKind, Head, Parsed, Relation, list, need_metrics, signal};
+use super::kind::{ClaimKind, Head, Parsed, Relation, list, need_metrics, signal, words_list};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::study::metric::{self, Metric, MetricSource, SignalKind};
@@ -45,9 +45,8 @@ impl ClaimKind for VersusHealthy {
             Relation::Greater => "above",
             Relation::Less => "below",
         };
-        Ok(head.one(check, || {
-            format!("{} {word} healthy", raw.metrics.join(", "))
-        }))
+        let metrics = words_list(&check.metrics);
+        Ok(head.one(check, || format!("{metrics} {word} their healthy values")))
     }
 
     fn needs(&self, n: &mut Needs) {

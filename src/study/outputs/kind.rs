@@ -73,6 +73,7 @@ pub fn figure(m: &Meta, kind: FigureKind, title: String, x: &str, y: &str) -> Fi
         series: Vec::new(),
         annotations: Vec::new(),
         notes: Vec::new(),
+        highlight: None,
     }
 }
 

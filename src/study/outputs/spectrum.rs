@@ -147,6 +147,7 @@ impl Kind for Spectrum {
             bins.map(|k| units::to_um(spec.amplitude[k])).collect(),
         ));
         f.x_range = Some([units::to_khz(band[0]), units::to_khz(band[1])]);
+        f.highlight = self.count_band.map(|b| [units::to_khz(b[0]), units::to_khz(b[1])]);
         let shaft = exp.operating.shaft_frequency;
         for p in &data.labelled {
             let h = p.harmonic(shaft);
