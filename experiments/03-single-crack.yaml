@@ -34,7 +34,7 @@ outputs:
   - {kind: spectrum, id: fig36-residual-clp25, paper_figure: "36", sweep: clp, case: 5, signal: residual}
   - {kind: spectrum, id: fig37-original-clp45, paper_figure: "37", sweep: clp, case: 9, signal: original}
   - {kind: spectrum, id: fig38-residual-clp45, paper_figure: "38", sweep: clp, case: 9, signal: residual}
-  - {kind: spectrum, id: fig39-residual-clp45-zoom, paper_figure: "39", sweep: clp, case: 9, signal: residual, band_khz: [9.5, 13], label_peaks: 4}
+  - {kind: spectrum, id: fig39-residual-clp45-zoom, paper_figure: "39", sweep: clp, case: 9, signal: residual, band_khz: [9.5, 13], label_peaks: 4, paper_peaks: [[10.80, 0.035], [11.48, 0.041], [11.96, 0.048], [12.12, 0.043]]}
   - {kind: spectral_peak_trend, id: fig40-spectral-peak, paper_figure: "40", sweeps: [clp], signal: residual, quantity: percent_change}
 
 claims:

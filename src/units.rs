@@ -16,6 +16,11 @@ pub fn khz(v: f64) -> f64 {
     v * 1e3
 }
 
+/// Micrometres to metres (the paper's printed amplitudes, docs/model.md P3/P4).
+pub fn um(v: f64) -> f64 {
+    v * 1e-6
+}
+
 /// Milliseconds to seconds.
 pub fn ms(v: f64) -> f64 {
     v * 1e-3

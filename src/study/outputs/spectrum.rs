@@ -1,7 +1,7 @@
 //! `spectrum`: the amplitude spectrum of one case, with its largest peaks labelled and the
 //! peaks of a band counted (paper Figs. 33–40).
 
-use super::kind::{Built, Kind, Labels, Meta, capitalise, figure, series};
+use super::kind::{Built, Kind, Labels, Meta, capitalise, figure, series, table};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::results::{Annotation, FigureKind, SeriesStyle};
@@ -22,6 +22,8 @@ pub struct Raw {
     band_khz: Option<[f64; 2]>,
     label_peaks: Option<u32>,
     count_peaks_khz: Option<[f64; 2]>,
+    /// The peaks the paper marks on its figure: [frequency (kHz), amplitude (µm)] each.
+    paper_peaks: Option<Vec<[f64; 2]>>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -34,6 +36,8 @@ pub struct Spectrum {
     label_peaks: u32,
     /// Band (Hz) in which peaks are counted.
     count_band: Option<[f64; 2]>,
+    /// The paper's marked peaks: (frequency Hz, amplitude m).
+    paper_peaks: Vec<(f64, f64)>,
 }
 
 /// The peaks the figure marks.
@@ -60,6 +64,18 @@ impl Kind for Spectrum {
             None => None,
         };
         let label_peaks = cx.int(raw.label_peaks.unwrap_or(0), "label_peaks", 0, 50, "")?;
+        let mut paper_peaks = Vec::new();
+        for (i, [f, a]) in raw.paper_peaks.unwrap_or_default().into_iter().enumerate() {
+            let hz = units::khz(f);
+            if !(hz >= band[0] && hz <= band[1] && a.is_finite() && a >= 0.0) {
+                return Err(cx.err(
+                    &format!("paper_peaks[{i}]"),
+                    "a marked peak must lie in the displayed band with an amplitude ≥ 0",
+                    Some("write [frequency in kHz, amplitude in µm]".into()),
+                ));
+            }
+            paper_peaks.push((hz, units::um(a)));
+        }
         Ok(Self {
             sweep: s,
             case: cx.case(s, raw.case, "case")?,
@@ -67,6 +83,7 @@ impl Kind for Spectrum {
             band,
             label_peaks,
             count_band,
+            paper_peaks,
         })
     }
 
@@ -192,9 +209,64 @@ impl Kind for Spectrum {
                 sw.cases[self.case].cracks.cracked_teeth()
             ));
         }
+        let tables = self
+            .paper_table(m, spec, shaft, &mut f)
+            .into_iter()
+            .collect();
         Ok(Built {
             figures: vec![f],
-            tables: Vec::new(),
+            tables,
         })
+    }
+}
+
+impl Spectrum {
+    /// The paper's marked peaks as markers on the figure and, in a table under it, beside our
+    /// amplitude at the same frequency (nearest bin).
+    fn paper_table(
+        &self,
+        m: &Meta,
+        spec: &crate::signal::spectrum::Spectrum,
+        shaft: f64,
+        f: &mut crate::results::Figure,
+    ) -> Option<crate::results::Table> {
+        if self.paper_peaks.is_empty() {
+            return None;
+        }
+        let paper = m.paper_figure.as_deref().unwrap_or("");
+        f.series.push(series(
+            format!("Paper Fig. {paper}: marked peaks"),
+            SeriesStyle::Markers,
+            self.paper_peaks.iter().map(|p| units::to_khz(p.0)).collect(),
+            self.paper_peaks.iter().map(|p| units::to_um(p.1)).collect(),
+        ));
+        let mut t = table(
+            m,
+            "paper",
+            format!("The peaks paper Fig. {paper} marks, beside our amplitude at the same frequency"),
+            vec![
+                "Frequency (kHz)".into(),
+                "Shaft order".into(),
+                "Paper (µm)".into(),
+                "Ours (µm)".into(),
+                "Ours vs paper (%)".into(),
+            ],
+        );
+        for &(hz, amp) in &self.paper_peaks {
+            let k = ((hz / spec.df()).round() as usize).min(spec.amplitude.len().saturating_sub(1));
+            let ours = spec.amplitude[k];
+            t.rows.push(vec![
+                units::to_khz(hz).into(),
+                (hz / shaft).round().into(),
+                units::to_um(amp).into(),
+                units::to_um(ours).into(),
+                units::to_percent((ours - amp) / amp).into(),
+            ]);
+        }
+        t.notes.push(format!(
+            "Paper values: the data tips of its Fig. {paper} (amplitudes as its axis prints them, read as µm); ours: the bin nearest each frequency (Δf = {} Hz).",
+            format::num(spec.df())
+        ));
+        Some(t)
     }
 }
