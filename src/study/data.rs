@@ -6,7 +6,7 @@
 
 use super::cache::{CaseCache, CaseKeys};
 use super::error::StudyError;
-use super::metric::{Metric, MetricSource, ScalarMetric, SignalKind};
+use super::metric::{Metric, MetricSource, Quantity, ScalarMetric, SignalKind};
 use super::needs::Needs;
 use crate::contact::{self, ContactAnalysis, Fig5Cases, Fig5Study};
 use crate::dynamics;
@@ -278,6 +278,8 @@ pub struct StudyData<'a> {
     pub contacts: Vec<(u32, ContactAnalysis)>,
     /// Fig. 5 studies, in the order asked.
     pub ratio_studies: Vec<(Fig5Cases, Fig5Study)>,
+    /// The indicators under re-drawn noise seeds, drawn when a claim asks.
+    pub noise_band: super::noise_band::NoiseBand,
 }
 
 impl<'a> StudyData<'a> {
@@ -296,6 +298,7 @@ impl<'a> StudyData<'a> {
             cpu: StageCpu::default(),
             contacts: Vec::new(),
             ratio_studies: Vec::new(),
+            noise_band: super::noise_band::NoiseBand::new(exp.sweeps.len()),
         };
         let err = |e: contact::ContactError| StudyError::Contact(e.to_string());
         for &(_, steps) in &needs.contacts {
@@ -858,6 +861,17 @@ impl MetricSource for StudyData<'_> {
                 Some(largest_drop(row.first()?, row.get(case)?))
             }
         }
+    }
+
+    fn noise_values(
+        &self,
+        sw: usize,
+        c: usize,
+        s: SignalKind,
+        m: Metric,
+        q: Quantity,
+    ) -> Option<Vec<f64>> {
+        self.noise_band.values(self, sw, c, s, m, q)
     }
 
     fn case_count(&self, sweep: usize) -> usize {

@@ -16,6 +16,17 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+mod axes;
+mod compact;
+mod inset;
+mod legend;
+mod series;
+
+use axes::*;
+use inset::INSET_H;
+use legend::*;
+use series::*;
+
 const WIDTH: u32 = 960;
 const HEIGHT: u32 = 540;
 const FONT: &str = "sans-serif";
@@ -37,44 +48,6 @@ const X_TICKS: usize = 10;
 const Y_TICKS: usize = 8;
 /// Horizontal resolution of zoomable data layers, in data units per screen pixel.
 const ZOOM_SCALE: u32 = 1;
-
-/// Tableau-10 colours: distinguishable, print-friendly.
-const PALETTE: [RGBColor; 10] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(127, 127, 127),
-    RGBColor(188, 189, 34),
-    RGBColor(23, 190, 207),
-];
-
-/// Indicators keep one colour on every figure of the page (index into `PALETTE`): the paper's
-/// Table 5 indicators and, separately, the standard condition indicators.
-const INDICATOR_COLOURS: [(&str, usize); 19] = [
-    ("RMS", 0),
-    ("KU", 1),
-    ("SF", 2),
-    ("Talaf", 3),
-    ("Peak", 4),
-    ("CF", 5),
-    ("IF", 6),
-    ("Thikat", 8),
-    ("CF_std", 9),
-    ("FM0", 0),
-    ("FM4", 1),
-    ("M6A", 2),
-    ("ER", 3),
-    ("SLF", 4),
-    ("SI", 9),
-    ("NA4", 5),
-    ("NA4*", 6),
-    ("NB4", 8),
-    ("M8A", 7),
-];
 
 /// How the page places a figure: its canvas and, for a family of figures drawn to one scale,
 /// the y range they share.
@@ -133,6 +106,7 @@ pub fn render_placed(fig: &Figure, place: Placement) -> Result<String, String> {
     let data = frame.data_layer(fig).map_err(e)?;
     let notes = layer(frame.w, frame.h, |root| frame.draw_annotations(root, fig)).map_err(e)?;
     let legend = layer(frame.w, frame.h, |root| frame.draw_legend(root)).map_err(e)?;
+    let inset = layer(frame.w, frame.h, |root| frame.draw_inset(root, fig)).map_err(e)?;
     let [px0, py0, px1, py1] = frame.plot;
     let (pw, ph) = (px1 - px0, py1 - py0);
     let zoom = if frame.zoomable {
@@ -151,14 +125,16 @@ pub fn render_placed(fig: &Figure, place: Placement) -> Result<String, String> {
         w = frame.w,
         h = frame.h,
     ));
-    svg.push_str("<style>.data *{vector-effect:non-scaling-stroke}</style>\n");
+    svg.push_str(
+        "<style>.fig text{font-family:sans-serif}.data *{vector-effect:non-scaling-stroke}</style>\n",
+    );
     for (class, body) in [("axes", &axes), ("xt", &xt)] {
         svg.push_str(&format!("<g class=\"{class}\">\n{body}</g>\n"));
     }
     svg.push_str(&format!(
         "<svg class=\"data\" x=\"{px0}\" y=\"{py0}\" width=\"{pw}\" height=\"{ph}\" viewBox=\"0 0 {dw} {dh}\" preserveAspectRatio=\"none\">\n{data}</svg>\n"
     ));
-    for (class, body) in [("notes", &notes), ("legend", &legend)] {
+    for (class, body) in [("notes", &notes), ("legend", &legend), ("inset", &inset)] {
         if !body.trim().is_empty() {
             svg.push_str(&format!("<g class=\"{class}\">\n{body}</g>\n"));
         }
@@ -173,6 +149,16 @@ fn layer(
     h: u32,
     draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
 ) -> Result<String, String> {
+    layer_of(w, h, true, draw)
+}
+
+/// [`layer`], keeping two-point polylines as they are when `segments` is false (data layers).
+fn layer_of(
+    w: u32,
+    h: u32,
+    segments: bool,
+    draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
+) -> Result<String, String> {
     let mut buf = String::new();
     {
         let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
@@ -180,25 +166,15 @@ fn layer(
         root.present().map_err(|e| e.to_string())?;
     }
     let body = buf.split_once(">\n").map(|(_, b)| b).unwrap_or("");
-    Ok(body.strip_suffix("</svg>\n").unwrap_or(body).to_string())
+    Ok(compact::compact(
+        body.strip_suffix("</svg>\n").unwrap_or(body),
+        segments,
+    ))
 }
 
 /// A number for an SVG attribute: round-trips, no exponent noise beyond what `f64` prints.
 fn num_attr(v: f64) -> String {
     format!("{v}")
-}
-
-/// How a series appears: its colour and how its legend swatch is drawn.
-#[derive(Clone, Copy)]
-struct Look {
-    colour: RGBColor,
-}
-
-/// One legend entry.
-struct Entry {
-    name: String,
-    style: SeriesStyle,
-    colour: RGBColor,
 }
 
 /// The layout of one figure: canvas, title, legend rows, plot box and axis ranges.
@@ -222,6 +198,10 @@ struct Frame {
     looks: Vec<Look>,
     legend: Vec<Vec<Entry>>,
     zoomable: bool,
+    /// The highlighted x band of a signal or spectrum, drawn zoomed in below the plot, and the
+    /// height (px) that zoom takes (0 without one).
+    inset: Option<[f64; 2]>,
+    inset_h: u32,
 }
 
 impl Frame {
@@ -308,7 +288,11 @@ impl Frame {
         } else {
             place.height - 60
         };
-        let h = head + body_h;
+        let inset = fig
+            .highlight
+            .filter(|b| fig.kind == FigureKind::Spectrum && b[1] > b[0]);
+        let inset_h = if inset.is_some() { INSET_H } else { 0 };
+        let h = head + body_h + inset_h;
         let mut frame = Frame {
             w,
             h,
@@ -330,6 +314,8 @@ impl Frame {
             looks,
             legend,
             zoomable: matches!(fig.kind, FigureKind::TimeSeries | FigureKind::Spectrum),
+            inset,
+            inset_h,
         };
         frame.plot = frame.plot_box();
         frame
@@ -341,6 +327,7 @@ impl Frame {
         root: &DrawingArea<SVGBackend<'b>, Shift>,
     ) -> Result<Chart<'a, 'b>, String> {
         let (_, body) = root.split_vertically(self.head);
+        let (body, _) = body.split_vertically(self.h - self.head - self.inset_h);
         ChartBuilder::on(&body)
             .margin_left(14)
             .margin_right(20)
@@ -432,9 +419,11 @@ impl Frame {
     /// dash pattern on their group (not hundreds of dash segments).
     fn data_layer(&self, fig: &Figure) -> Result<String, String> {
         let (dw, dh) = self.data_size();
-        let mut out = String::new();
+        let mut out = self.band_shade();
         for (s, look) in fig.series.iter().zip(&self.looks) {
-            let body = layer(dw, dh, |root| self.draw_series_on(root, s, look.colour))?;
+            let body = layer_of(dw, dh, false, |root| {
+                self.draw_series_on(root, s, look.colour)
+            })?;
             let dash = match s.style {
                 SeriesStyle::Dashed => " stroke-dasharray=\"8 5\"",
                 SeriesStyle::Envelope => " stroke-dasharray=\"5 4\"",
@@ -555,473 +544,6 @@ impl Frame {
     }
 }
 
-/// Legend entries: a fit drawn with its markers joins their entry (the swatch shows both); a
-/// min/max band is one entry ("RMS min/max").
-fn legend_entries(series: &[Series], looks: &[Look]) -> Vec<Entry> {
-    let mut out: Vec<Entry> = Vec::new();
-    for (s, l) in series.iter().zip(looks) {
-        if !in_legend(s) {
-            continue;
-        }
-        if let Some(prev) = out.last_mut()
-            && prev.colour == l.colour
-        {
-            if s.style == SeriesStyle::Companion {
-                if prev.style == SeriesStyle::Markers {
-                    prev.style = SeriesStyle::LineMarkers;
-                }
-                continue;
-            }
-            if s.style == SeriesStyle::Envelope && prev.style == SeriesStyle::Envelope {
-                let common = common_words(&prev.name, &s.name);
-                let rest = |n: &str| n[common.len()..].trim().to_string();
-                prev.name = format!("{} {}/{}", common.trim(), rest(&prev.name), rest(&s.name));
-                continue;
-            }
-        }
-        out.push(Entry {
-            name: s.name.clone(),
-            style: s.style,
-            colour: l.colour,
-        });
-    }
-    out
-}
-
-/// The leading whole words two names share.
-fn common_words<'a>(a: &'a str, b: &str) -> &'a str {
-    let mut end = 0;
-    for ((i, ca), cb) in a.char_indices().zip(b.chars()) {
-        if ca != cb {
-            break;
-        }
-        if ca == ' ' {
-            end = i;
-        }
-    }
-    &a[..end]
-}
-
-/// The width an entry takes in a legend row: swatch, gap, text, spacing.
-fn entry_width(e: &Entry) -> f64 {
-    30.0 + text_width(&e.name, LEGEND_PX) + 22.0
-}
-
-fn row_width(row: &[Entry]) -> f64 {
-    row.iter().map(entry_width).sum()
-}
-
-/// Entries wrapped into rows no wider than `width`.
-fn legend_rows(entries: Vec<Entry>, width: f64) -> Vec<Vec<Entry>> {
-    let mut rows: Vec<Vec<Entry>> = Vec::new();
-    let mut used = 0.0;
-    for e in entries {
-        let w = entry_width(&e);
-        match rows.last_mut() {
-            Some(row) if used + w <= width => {
-                row.push(e);
-                used += w;
-            }
-            _ => {
-                rows.push(vec![e]);
-                used = w;
-            }
-        }
-    }
-    rows
-}
-
-/// A legend swatch in the style the series is drawn: solid, dashed, markers or both.
-fn swatch<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    e: &Entry,
-    (x, y): (i32, i32),
-) -> Result<(), plotters::drawing::DrawingAreaErrorKind<DB::ErrorType>> {
-    let c = e.colour;
-    match e.style {
-        SeriesStyle::Dashed | SeriesStyle::Envelope => {
-            for k in 0..3 {
-                let a = x + k * 9;
-                root.draw(&PathElement::new(
-                    vec![(a, y), (a + 5, y)],
-                    c.stroke_width(2),
-                ))?;
-            }
-        }
-        SeriesStyle::Markers => root.draw(&Circle::new((x + 12, y), 4, c.filled()))?,
-        SeriesStyle::LineMarkers => {
-            root.draw(&PathElement::new(
-                vec![(x, y), (x + 24, y)],
-                c.stroke_width(2),
-            ))?;
-            root.draw(&Circle::new((x + 12, y), 4, c.filled()))?;
-        }
-        _ => root.draw(&PathElement::new(
-            vec![(x, y), (x + 24, y)],
-            c.stroke_width(2),
-        ))?,
-    }
-    Ok(())
-}
-
-/// Colours: a known indicator keeps its colour across the page (unless the figure shows it more
-/// than once); construction lines are grey; envelopes and fits take their series' colour.
-fn looks(series: &[Series]) -> Vec<Look> {
-    let key = |s: &Series| -> Option<usize> {
-        let word = s.name.split_whitespace().next()?;
-        INDICATOR_COLOURS
-            .iter()
-            .find(|(n, _)| *n == word)
-            .map(|(_, c)| *c)
-    };
-    let principal: Vec<&Series> = series.iter().filter(|s| owns_colour(s)).collect();
-    let keyed: Vec<Option<usize>> = principal.iter().map(|s| key(s)).collect();
-    let distinct = {
-        let mut k: Vec<usize> = keyed.iter().flatten().copied().collect();
-        let n = k.len();
-        k.sort_unstable();
-        k.dedup();
-        k.len() == n && n == principal.len()
-    };
-    let mut out = Vec::with_capacity(series.len());
-    let mut next = 0;
-    let mut last = PALETTE[0];
-    for s in series {
-        let colour = if s.style == SeriesStyle::Thin {
-            RGBColor(110, 110, 110)
-        } else if !owns_colour(s) {
-            last
-        } else {
-            let c = match (distinct, key(s)) {
-                (true, Some(k)) => PALETTE[k],
-                _ => PALETTE[next % PALETTE.len()],
-            };
-            next += 1;
-            last = c;
-            c
-        };
-        out.push(Look { colour });
-    }
-    out
-}
-
-/// Whether a series takes a colour of its own (fits and bands take their series' colour).
-fn owns_colour(s: &Series) -> bool {
-    !matches!(
-        s.style,
-        SeriesStyle::Thin | SeriesStyle::Envelope | SeriesStyle::Companion
-    )
-}
-
-/// Whether a series has a legend entry: every named series but construction lines and the
-/// min/max bands (fits are listed: the reader must see which line is fitted).
-fn in_legend(s: &Series) -> bool {
-    !s.name.is_empty() && !matches!(s.style, SeriesStyle::Thin)
-}
-
-/// A title for the figure's head: the part before " — " as the title, the rest as a smaller
-/// subtitle, each cut at a word boundary to fit the canvas (the caption has the full text).
-fn short_title(title: &str, width: u32) -> (String, String) {
-    let (main, sub) = match title.split_once(" — ") {
-        Some((a, b)) => (a.trim(), b.trim()),
-        None => (title.trim(), ""),
-    };
-    let fit = |s: &str, px: u32| -> String {
-        let max = ((width as f64 - 40.0) / text_width("x", px)) as usize;
-        if s.chars().count() <= max {
-            return s.to_string();
-        }
-        // prefer a clause boundary, else a word boundary, then an ellipsis
-        let cut: String = s.chars().take(max.saturating_sub(1)).collect();
-        let at = cut
-            .rfind(" (")
-            .filter(|&i| i > max / 2)
-            .or_else(|| cut.rfind(", ").filter(|&i| i > max / 2))
-            .or_else(|| cut.rfind(' '))
-            .unwrap_or(cut.len());
-        format!("{}…", cut[..at].trim_end_matches([',', ':', ' ']))
-    };
-    (fit(main, TITLE_PX), fit(sub, SUBTITLE_PX))
-}
-
-/// "Zoom on 9.5–13 kHz" when a signal or spectrum is drawn over part of its data.
-fn zoom_note(fig: &Figure) -> Option<String> {
-    let r = fig.x_range?;
-    if !matches!(fig.kind, FigureKind::TimeSeries | FigureKind::Spectrum) {
-        return None;
-    }
-    let [lo, hi] = span(fig.series.iter().flat_map(|s| s.x.iter().copied()), 0.0);
-    let tol = 1e-9 * (hi - lo).abs();
-    if r[0] <= lo + tol && r[1] >= hi - tol {
-        return None;
-    }
-    let unit = fig
-        .x_label
-        .rsplit_once('(')
-        .map(|(_, u)| u.trim_end_matches(')').to_string())
-        .unwrap_or_default();
-    let n = |v: f64| crate::format::sig(v, 4);
-    Some(
-        format!("Zoom on {}–{} {unit}", n(r[0]), n(r[1]))
-            .trim_end()
-            .to_string(),
-    )
-}
-
-/// Lowest and highest finite value, widened by `pad` of the span on each side.
-fn span(vals: impl Iterator<Item = f64>, pad: f64) -> [f64; 2] {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for v in vals.filter(|v| v.is_finite()) {
-        lo = lo.min(v);
-        hi = hi.max(v);
-    }
-    if !lo.is_finite() {
-        return [0.0, 1.0];
-    }
-    if hi - lo <= f64::EPSILON * hi.abs().max(1e-300) {
-        let d = if hi == 0.0 { 1.0 } else { hi.abs() * 0.05 };
-        return [lo - d, hi + d];
-    }
-    [lo - pad * (hi - lo), hi + pad * (hi - lo)]
-}
-
-/// Axis ranges: the figure's fixed ranges, else the data's (y padded by 5 %; x padded only for
-/// drawings, so that trends and signals start and end at their data). Spectra start at zero.
-fn ranges(fig: &Figure) -> ([f64; 2], [f64; 2]) {
-    let x_pad = if fig.kind == FigureKind::Drawing {
-        0.05
-    } else {
-        0.0
-    };
-    let x = fig
-        .x_range
-        .unwrap_or_else(|| span(fig.series.iter().flat_map(|s| s.x.iter().copied()), x_pad));
-    let y = fig.y_range.unwrap_or_else(|| {
-        let ys = fig.series.iter().flat_map(|s| {
-            s.x.iter()
-                .zip(&s.y)
-                .filter(|(xv, _)| **xv >= x[0] && **xv <= x[1])
-                .map(|(_, yv)| *yv)
-        });
-        let ann = fig.annotations.iter().map(|a| a.y);
-        let mut r = span(ys.chain(ann), 0.05);
-        if fig.kind == FigureKind::Spectrum && r[0] < 0.0 && r[1] > 0.0 {
-            r[0] = 0.0;
-        }
-        if !fig.annotations.is_empty() {
-            // head room for the point labels (rows of 16 px in a plot of about 420 px)
-            let rows = fig.annotations.len().min(4) as f64;
-            r[1] += (0.045 * rows + 0.02) * (r[1] - r[0]);
-        }
-        r
-    });
-    (x, y)
-}
-
-/// Min/max decimation of a uniformly ordered series to about `columns` pixel columns: the lowest
-/// and highest point of every column, or only its first point where the column spans no more
-/// than `tolerance` (a smooth curve needs one point per column).
-pub fn decimate(
-    x: &[f64],
-    y: &[f64],
-    range: [f64; 2],
-    columns: usize,
-    tolerance: f64,
-) -> Vec<(f64, f64)> {
-    let pts: Vec<(f64, f64)> = x
-        .iter()
-        .zip(y)
-        .filter(|(x, y)| x.is_finite() && y.is_finite() && **x >= range[0] && **x <= range[1])
-        .map(|(a, b)| (*a, *b))
-        .collect();
-    if pts.len() <= 2 * columns {
-        return pts;
-    }
-    let width = (range[1] - range[0]) / columns as f64;
-    let mut out = Vec::with_capacity(2 * columns + 2);
-    let mut i = 0;
-    while i < pts.len() {
-        let col = ((pts[i].0 - range[0]) / width).floor();
-        let mut j = i;
-        let (mut lo, mut hi) = (i, i);
-        while j < pts.len() && ((pts[j].0 - range[0]) / width).floor() == col {
-            if pts[j].1 < pts[lo].1 {
-                lo = j;
-            }
-            if pts[j].1 > pts[hi].1 {
-                hi = j;
-            }
-            j += 1;
-        }
-        if pts[hi].1 - pts[lo].1 <= tolerance {
-            out.push(pts[i]);
-        } else {
-            let (a, b) = if lo <= hi { (lo, hi) } else { (hi, lo) };
-            out.push(pts[a]);
-            out.push(pts[b]);
-        }
-        i = j;
-    }
-    // the last point, so that the curve reaches the end of its range
-    if out.last() != pts.last() {
-        out.extend(pts.last());
-    }
-    out
-}
-
-/// A piecewise-constant series as the corners of its steps (only where the value changes, so a
-/// long series with few levels stays small).
-fn step_points(s: &Series) -> Vec<(f64, f64)> {
-    let n = s.x.len().min(s.y.len());
-    let mut out = Vec::new();
-    for i in 0..n {
-        if i == 0 || s.y[i] != s.y[i - 1] {
-            if i > 0 {
-                out.push((s.x[i], s.y[i - 1]));
-            }
-            out.push((s.x[i], s.y[i]));
-        }
-    }
-    if n > 1 {
-        out.push((s.x[n - 1], s.y[n - 1]));
-    }
-    out
-}
-
-type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
-
-/// Draws one series; signals and spectra with thin lines so that close lines (sidebands) stay
-/// apart.
-fn draw_series(
-    ch: &mut Chart<'_, '_>,
-    style: SeriesStyle,
-    kind: FigureKind,
-    pts: Vec<(f64, f64)>,
-    c: RGBColor,
-) -> Result<(), String> {
-    let e = |e: plotters::drawing::DrawingAreaErrorKind<_>| e.to_string();
-    let thin = matches!(kind, FigureKind::TimeSeries | FigureKind::Spectrum);
-    let width = if thin { 1 } else { 2 };
-    match style {
-        SeriesStyle::Line | SeriesStyle::Step | SeriesStyle::Companion => {
-            ch.draw_series(LineSeries::new(pts, c.stroke_width(width)))
-                .map_err(e)?;
-        }
-        SeriesStyle::Thin => {
-            ch.draw_series(LineSeries::new(pts, c.stroke_width(1)))
-                .map_err(e)?;
-        }
-        // dashed: the dash pattern is set on the series' group
-        SeriesStyle::Envelope => {
-            ch.draw_series(LineSeries::new(pts, c.stroke_width(1)))
-                .map_err(e)?;
-        }
-        SeriesStyle::Dashed => {
-            ch.draw_series(LineSeries::new(pts, c.stroke_width(width)))
-                .map_err(e)?;
-        }
-        SeriesStyle::Markers => {
-            ch.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, c.filled())))
-                .map_err(e)?;
-        }
-        SeriesStyle::LineMarkers => {
-            ch.draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))
-                .map_err(e)?;
-            ch.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, c.filled())))
-                .map_err(e)?;
-        }
-    }
-    Ok(())
-}
-
-/// A chart whose positive values span more than 50:1 (normalised indicators growing a
-/// thousandfold) is drawn on a logarithmic y axis, so that the small ones do not flatten.
-fn wants_log_axis(fig: &Figure) -> bool {
-    if fig.kind != FigureKind::Chart || fig.y_range.is_some() {
-        return false;
-    }
-    let ys = || fig.series.iter().flat_map(|s| s.y.iter().copied());
-    let all_positive = ys().all(|v| v.is_finite() && v > 0.0) && ys().next().is_some();
-    let (lo, hi) = ys().fold((f64::INFINITY, 0.0f64), |(l, h), v| (l.min(v), h.max(v)));
-    all_positive && hi / lo >= 50.0
-}
-
-/// The tick values plotters places on an axis.
-fn ticks(range: [f64; 2], n: usize) -> Vec<f64> {
-    let r: RangedCoordf64 = (range[0]..range[1]).into();
-    r.key_points(n)
-}
-
-/// One number format for all ticks of an axis: fixed decimals enough for the tick step, or a
-/// common exponent when the values are very large or small; values within a millionth of a step
-/// of zero print as "0".
-struct TickFormat {
-    step: f64,
-    decimals: usize,
-    exponent: Option<i32>,
-    /// Ticks are decimal logarithms: print 10^v.
-    log: bool,
-}
-
-impl TickFormat {
-    fn new(range: [f64; 2], n: usize) -> TickFormat {
-        let t = ticks(range, n);
-        let step = match t.as_slice() {
-            [a, b, ..] => (b - a).abs(),
-            _ => (range[1] - range[0]).abs(),
-        };
-        let step = if step > 0.0 && step.is_finite() {
-            step
-        } else {
-            1.0
-        };
-        let mag = t
-            .iter()
-            .map(|v| v.abs())
-            .filter(|v| *v > step * 1e-6)
-            .fold(0.0, f64::max);
-        let exponent =
-            (mag >= 1e5 || (mag > 0.0 && mag < 1e-3)).then(|| mag.log10().floor() as i32);
-        let scaled = step / 10f64.powi(exponent.unwrap_or(0));
-        let decimals = (0..=8)
-            .find(|&d| {
-                let s = scaled * 10f64.powi(d);
-                (s - s.round()).abs() < 1e-6 * s.max(1.0)
-            })
-            .unwrap_or(8) as usize;
-        TickFormat {
-            step,
-            decimals,
-            exponent,
-            log: false,
-        }
-    }
-
-    fn log(self, log: bool) -> TickFormat {
-        TickFormat { log, ..self }
-    }
-
-    fn format(&self, v: f64) -> String {
-        if self.log {
-            let p = 10f64.powf(v);
-            return if (-3.0..=5.0).contains(&v) {
-                crate::format::sig(p, 2)
-            } else {
-                format!("{p:.0e}")
-            };
-        }
-        if v.abs() < self.step * 1e-6 {
-            return "0".into();
-        }
-        let d = self.decimals;
-        let s = match self.exponent {
-            Some(e) => format!("{:.d$}e{e}", v / 10f64.powi(e)),
-            None => format!("{v:.d$}"),
-        };
-        s.replace('-', "−")
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1053,6 +575,7 @@ mod tests {
             series,
             annotations: vec![],
             notes: vec![],
+            highlight: None,
         }
     }
 
