@@ -75,10 +75,11 @@ fn working_centre_distance(standard: f64, alpha0: f64, alpha_w: f64) -> f64 {
 }
 
 /// Tip shortening coefficient k = (x1 + x2) − (a_w − a)/m ≥ 0 that keeps the standard clearance
-/// c* m of a shifted pair at its working centre distance (docs/model.md §0.2); 0 for x1 + x2 ≤ 0.
+/// c* m of a shifted pair at its working centre distance (docs/model.md §0.2), for either sign of
+/// x1 + x2 (a_w − a < (x1 + x2) m in both cases); 0 without shift.
 pub fn tip_shortening_coefficient(pair: &PairParams) -> Result<f64, GeometryError> {
     let (x1, x2) = (pair.pinion.profile_shift, pair.gear.profile_shift);
-    if x1 + x2 <= 0.0 {
+    if x1 + x2 == 0.0 {
         return Ok(0.0);
     }
     let alpha0 = pair.pressure_angle;
@@ -1568,6 +1569,32 @@ pub(crate) mod tests {
             0.3
         );
         assert_eq!(tip_shortening_coefficient(&paper_pair()).unwrap(), 0.0);
+    }
+
+    /// A negative shift sum brings the centres closer by less than (x1 + x2) m: the tips are
+    /// shortened too, so that the clearance stays c* m (found by tests/properties.rs, which
+    /// compares the contact ratio with an independent closed form).
+    #[test]
+    fn a_negative_shift_sum_keeps_the_standard_clearance() {
+        let mut p = paper_pair();
+        p.pinion.teeth = 18;
+        p.gear.teeth = 19;
+        p.gear.profile_shift = -0.144;
+        let k = tip_shortening_coefficient(&p).unwrap();
+        assert!(k > 0.004 && k < 0.006, "{k}");
+        let pin = ToothGeometry::new(&p, &p.pinion, RootAngle::Geometric, "pinion").unwrap();
+        let gear = ToothGeometry::new(&p, &p.gear, RootAngle::Geometric, "gear").unwrap();
+        let mesh = MeshGeometry::from_teeth(pin.clone(), gear.clone()).unwrap();
+        let c = p.clearance_coefficient * p.module;
+        for (tip, root) in [
+            (gear.tip_radius, pin.root_radius),
+            (pin.tip_radius, gear.root_radius),
+        ] {
+            assert!(
+                (mesh.centre_distance - tip - root - c).abs() < 1e-12,
+                "clearance"
+            );
+        }
     }
 
     #[test]

@@ -127,11 +127,14 @@ fn main() -> ExitCode {
 }
 
 /// Text from an experiment file or a path, safe for a terminal: control characters (escape
-/// sequences, carriage returns, …) other than line breaks are shown as `\u{1b}` and the like.
+/// sequences, carriage returns, …) other than line breaks are shown as `\u{1b}` and the like,
+/// and a backslash as `\\`, so that the text shown reads back unambiguously (tests/properties.rs).
 fn printable(s: &str) -> String {
     s.chars()
         .map(|c| {
-            if c.is_control() && c != '\n' {
+            if c == '\\' {
+                "\\\\".to_string()
+            } else if c.is_control() && c != '\n' {
                 c.escape_unicode().to_string()
             } else {
                 c.to_string()

@@ -255,6 +255,21 @@ fn counts_and_numbers_from_the_file_never_overflow() {
             vec!["exp.yaml:4", "pinion_teeth"],
         ),
         (
+            "a contact-ratio study of the largest pinions at the largest margin",
+            format!(
+                "{HEAD}outputs:\n  - {{kind: contact_ratio_study, id: c, pinion_teeth: [1000, 1000], gear_ratios: [1, 50], step_margin: 100}}\n"
+            ),
+            vec!["exp.yaml:4", "pinion_teeth", "2e7"],
+        ),
+        (
+            "a figure of 20 000 series",
+            format!(
+                "{HEAD}{SWEEP}outputs:\n  - {{kind: mesh_stiffness, id: k, sweep: clp, cases: [{}]}}\n",
+                vec!["1"; 20_000].join(", ")
+            ),
+            vec!["exp.yaml:7", "outputs[0].cases", "100"],
+        ),
+        (
             "600 cases at 100 revolutions, the highest sample rate",
             format!(
                 "{HEAD}simulation: {{sample_rate_hz: 1000000, revolutions: 100, kept_revolutions: 20}}\nsweeps:\n  - id: clp\n    cases:\n      - {{label: h}}\n{}{OUT}",

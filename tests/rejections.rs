@@ -641,6 +641,60 @@ fn cases() -> Vec<(&'static str, String, &'static str, &'static str)> {
             "outputs[1].pinion_teeth",
             "must not be empty",
         ),
+        // a figure has one series per value of these lists: each list holds at most 100
+        (
+            "figure series: cases",
+            output(&format!(
+                "  - {{kind: mesh_stiffness, id: k, sweep: clp, cases: [{}]}}{r}\n",
+                vec!["1"; 101].join(", ")
+            )),
+            "outputs[1].cases",
+            "more than the 100",
+        ),
+        (
+            "figure series: indicators",
+            output(&format!(
+                "  - {{kind: indicator_trend, id: i, sweep: clp, signal: residual, quantity: value, indicators: [{}]}}{r}\n",
+                vec!["rms"; 101].join(", ")
+            )),
+            "outputs[1].indicators",
+            "more than the 100",
+        ),
+        (
+            "figure series: sweeps",
+            output(&format!(
+                "  - {{kind: spectral_peak_trend, id: p, sweeps: [{}], signal: residual, quantity: value}}{r}\n",
+                vec!["clp"; 101].join(", ")
+            )),
+            "outputs[1].sweeps",
+            "more than the 100",
+        ),
+        (
+            "figure series: condition indicators",
+            output(&format!(
+                "  - {{kind: condition_trend, id: c, sweeps: [clp], quantity: value, indicators: [{}]}}{r}\n",
+                vec!["fm0"; 101].join(", ")
+            )),
+            "outputs[1].indicators",
+            "more than the 100",
+        ),
+        (
+            "claim metrics",
+            claim(&format!(
+                "  - {{kind: monotonic, id: c, statement: s, sweep: clp, metrics: [{}], direction: increasing}}{r}\n",
+                vec!["ku"; 101].join(", ")
+            )),
+            "claims[0].metrics",
+            "more than the 100",
+        ),
+        (
+            "study steps",
+            output(&format!(
+                "  - {{kind: contact_ratio_study, id: c, pinion_teeth: [1000], gear_ratios: [1], step_margin: 100}}{r}\n"
+            )),
+            "outputs[1].pinion_teeth",
+            "more than the 2e7",
+        ),
         (
             "study teeth",
             output(&format!(

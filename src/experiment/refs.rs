@@ -9,7 +9,8 @@ use serde::de::DeserializeOwned;
 
 /// The highest degree of a polynomial fit (docs/experiments.md, "Limits").
 pub const MAX_FIT_DEGREE: u32 = 12;
-/// The longest list of values in an output or claim field (docs/experiments.md, "Limits").
+/// The longest list of values in an output or claim field (docs/experiments.md, "Limits"); it
+/// bounds the series of a figure too (one per case, sweep, indicator or CLP of such a list).
 pub const MAX_ITEM_LIST: usize = 100;
 
 /// The checks of one item (`outputs[i]` or `claims[i]`) of an experiment.
@@ -116,6 +117,7 @@ impl<'a> ItemCheck<'a> {
         if ids.is_empty() {
             return Err(self.err(name, "the list of sweeps is empty", None));
         }
+        self.list_len(ids.len(), name)?;
         ids.iter()
             .enumerate()
             .map(|(i, id)| self.sweep(id, &format!("{name}[{i}]")))
@@ -145,6 +147,7 @@ impl<'a> ItemCheck<'a> {
         if cases.is_empty() {
             return Err(self.err(name, "the list of cases is empty", None));
         }
+        self.list_len(cases.len(), name)?;
         cases
             .iter()
             .enumerate()

@@ -190,11 +190,13 @@ pub fn indicators(
     match names {
         None => Ok(Indicator::PAPER.to_vec()),
         Some(list) if list.is_empty() => Err(cx.err(field, "the list is empty", None)),
-        Some(list) => list
-            .iter()
-            .enumerate()
-            .map(|(i, n)| indicator(cx, n, &format!("{field}[{i}]")))
-            .collect(),
+        Some(list) => {
+            cx.list_len(list.len(), field)?;
+            list.iter()
+                .enumerate()
+                .map(|(i, n)| indicator(cx, n, &format!("{field}[{i}]")))
+                .collect()
+        }
     }
 }
 
@@ -216,6 +218,7 @@ pub fn metrics(cx: &ItemCheck, names: &[String], field: &str) -> Result<Vec<Metr
     if names.is_empty() {
         return Err(cx.err(field, "the list of metrics is empty", None));
     }
+    cx.list_len(names.len(), field)?;
     names
         .iter()
         .enumerate()

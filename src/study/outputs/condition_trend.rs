@@ -109,7 +109,10 @@ impl Kind for ConditionTrend {
             Some(list) if list.is_empty() => {
                 return Err(cx.err("indicators", "the list is empty", None));
             }
-            Some(list) => list,
+            Some(list) => {
+                cx.list_len(list.len(), "indicators")?;
+                list
+            }
         };
         Ok(Self {
             sweeps,

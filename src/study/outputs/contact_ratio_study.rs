@@ -12,6 +12,10 @@ use crate::study::needs::Needs;
 use crate::units;
 use serde::Deserialize;
 
+/// The most angle steps of the contact searches of one study, summed over its pairs at ε = 1
+/// (docs/experiments.md, "Limits"): the paper's 27 cases take 6.75·10⁵.
+pub const MAX_STUDY_STEPS: f64 = 2e7;
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Raw {
@@ -53,6 +57,20 @@ impl Kind for ContactRatioStudy {
         cases.gear_ratios = raw.gear_ratios;
         if let Some(m) = raw.step_margin {
             cases.step_margin = cx.num(m, "step_margin", 1.0, 100.0, false)?;
+        }
+        // every pair is searched at step_margin · Z_p / (0.002 ε) steps per revolution, ε ≥ 1
+        // (docs/model.md N10): the whole study is bounded in time
+        let teeth: f64 = cases.pinion_teeth.iter().map(|&z| f64::from(z)).sum();
+        let steps = teeth * cases.gear_ratios.len() as f64 * cases.step_margin
+            / crate::contact::PAPER_RELATIVE_ERROR_BOUND;
+        if steps > MAX_STUDY_STEPS {
+            return Err(cx.err(
+                "pinion_teeth",
+                format!(
+                    "the study searches up to {steps:.3e} angle steps over all its pairs, more than the {MAX_STUDY_STEPS:e} one study may take"
+                ),
+                Some("use fewer or smaller pinions, fewer gear ratios or a smaller step_margin (the paper's 27 cases take 6.75e5)".into()),
+            ));
         }
         Ok(Self { cases })
     }
