@@ -724,7 +724,6 @@ pub fn analyse_contacts(pair: &PairParams, steps: usize) -> Result<ContactAnalys
 
 /// The contact ratio of one pair from the code and from the formula, without keeping the curve
 /// (paper Fig. 5, one case). `steps` must honour the 0.2 % bound (docs/model.md N10).
-#[cfg(test)]
 pub fn contact_ratio_case(
     pair: &PairParams,
     steps: usize,

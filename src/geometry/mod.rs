@@ -75,10 +75,11 @@ fn working_centre_distance(standard: f64, alpha0: f64, alpha_w: f64) -> f64 {
 }
 
 /// Tip shortening coefficient k = (x1 + x2) − (a_w − a)/m ≥ 0 that keeps the standard clearance
-/// c* m of a shifted pair at its working centre distance (docs/model.md §0.2); 0 for x1 + x2 ≤ 0.
+/// c* m of a shifted pair at its working centre distance (docs/model.md §0.2), for either sign of
+/// x1 + x2 (a_w − a < (x1 + x2) m in both cases); 0 without shift.
 pub fn tip_shortening_coefficient(pair: &PairParams) -> Result<f64, GeometryError> {
     let (x1, x2) = (pair.pinion.profile_shift, pair.gear.profile_shift);
-    if x1 + x2 <= 0.0 {
+    if x1 + x2 == 0.0 {
         return Ok(0.0);
     }
     let alpha0 = pair.pressure_angle;

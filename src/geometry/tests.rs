@@ -505,6 +505,32 @@ fn profile_shift_follows_the_textbook_example() {
     assert_eq!(tip_shortening_coefficient(&paper_pair()).unwrap(), 0.0);
 }
 
+/// A negative shift sum brings the centres closer by less than (x1 + x2) m: the tips are
+/// shortened too, so that the clearance stays c* m (found by tests/properties.rs, which
+/// compares the contact ratio with an independent closed form).
+#[test]
+fn a_negative_shift_sum_keeps_the_standard_clearance() {
+    let mut p = paper_pair();
+    p.pinion.teeth = 18;
+    p.gear.teeth = 19;
+    p.gear.profile_shift = -0.144;
+    let k = tip_shortening_coefficient(&p).unwrap();
+    assert!(k > 0.004 && k < 0.006, "{k}");
+    let pin = ToothGeometry::new(&p, &p.pinion, RootAngle::Geometric, "pinion").unwrap();
+    let gear = ToothGeometry::new(&p, &p.gear, RootAngle::Geometric, "gear").unwrap();
+    let mesh = MeshGeometry::from_teeth(pin.clone(), gear.clone()).unwrap();
+    let c = p.clearance_coefficient * p.module;
+    for (tip, root) in [
+        (gear.tip_radius, pin.root_radius),
+        (pin.tip_radius, gear.root_radius),
+    ] {
+        assert!(
+            (mesh.centre_distance - tip - root - c).abs() < 1e-12,
+            "clearance"
+        );
+    }
+}
+
 #[test]
 fn inverse_involute_inverts() {
     for a in [0.01f64, 0.2, 0.349, 0.6, 1.2] {
