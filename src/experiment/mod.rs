@@ -6,6 +6,7 @@
 //! A leaf: this module imports only `params` and `units`, no physics, results or signal types.
 
 mod error;
+mod grid;
 mod input;
 mod locate;
 mod locator;
@@ -17,10 +18,13 @@ mod sweeps;
 mod types;
 
 pub use error::{InputError, InputProblem};
+pub use grid::GRID_PARAMETERS;
 pub use input::{MAX_DEPTH, MAX_EXPANDED_BYTES, MAX_FILE_BYTES, MAX_NODES};
 pub use locator::MAX_ID_LEN;
 pub use locator::hint_names;
 pub use raw::schema;
 pub use read::{discover, load, load_all, load_bytes, load_text, paper};
 pub use refs::ItemCheck;
-pub use types::{AnalysisParams, Case, Experiment, InputValue, Item, Parameters, Sweep};
+pub use types::{
+    AnalysisParams, Axis, Case, CaseParams, Experiment, InputValue, Item, Parameters, Sweep,
+};

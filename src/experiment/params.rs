@@ -137,7 +137,7 @@ fn convert_crack_path(ctx: &Locator, c: RawCrackPath) -> Result<CrackPathParams,
     })
 }
 
-fn convert_operating(
+pub(super) fn convert_operating(
     ctx: &Locator,
     o: RawOperating,
     pair: &PairParams,
@@ -207,7 +207,7 @@ fn convert_operating(
 const MAX_KEPT_SAMPLES: f64 = 2e6;
 const MAX_STEPS: f64 = 2e7;
 
-fn convert_simulation(
+pub(super) fn convert_simulation(
     ctx: &Locator,
     s: RawSimulation,
     op: &OperatingParams,

@@ -258,7 +258,7 @@ impl RawExperiment {
     }
 }
 
-/// A named series of crack cases; exactly one of `single_crack`, `scenario`, `cases`.
+/// A named series of cases; exactly one of `single_crack`, `scenario`, `cases`, `grid`, `zip`.
 #[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RawSweep {
@@ -268,6 +268,19 @@ pub struct RawSweep {
     pub single_crack: Option<RawSingleCrack>,
     pub scenario: Option<RawScenario>,
     pub cases: Option<Vec<RawCase>>,
+    /// A parameter grid: every combination of the axes' values, the last axis fastest.
+    pub grid: Option<Vec<RawAxis>>,
+    /// Zipped lists: case k takes the k-th value of every axis.
+    pub zip: Option<Vec<RawAxis>>,
+}
+
+/// One axis of a parameter grid: a parameter (`operating.shaft_frequency_hz`,
+/// `crack.clp_percent`, … — docs/experiments.md) and its values, in the YAML unit of its name.
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RawAxis {
+    pub parameter: String,
+    pub values: Vec<f64>,
 }
 
 /// One tooth with a growing crack (paper Table 2).

@@ -425,6 +425,7 @@ fn convert(
     p: RawParams,
     parameters: Vec<InputValue>,
 ) -> Result<Experiment, InputError> {
+    let raw_params = p.clone();
     let Parameters {
         pair,
         crack_path,
@@ -436,7 +437,7 @@ fn convert(
     if raw.title.trim().is_empty() {
         return Err(ctx.err("title", "the title is empty", None));
     }
-    let sweeps = sweeps::convert_sweeps(&ctx, &raw.sweeps, &pair, &crack_path)?;
+    let sweeps = sweeps::convert_sweeps(&ctx, &raw.sweeps, &pair, &crack_path, &raw_params)?;
     if raw.outputs.is_empty() {
         return Err(ctx.err(
             "outputs",

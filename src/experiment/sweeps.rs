@@ -3,6 +3,7 @@
 //! healthy reference.
 
 use super::error::InputError;
+use super::grid::{self, Combine};
 use super::locator::Locator;
 use super::raw::*;
 use super::types::*;
@@ -48,11 +49,7 @@ impl SweepCx<'_> {
 fn cases_of(generated: Vec<ScenarioCase>) -> Vec<Case> {
     generated
         .into_iter()
-        .map(|c| Case {
-            label: c.label,
-            x: c.x,
-            cracks: c.cracks,
-        })
+        .map(|c| Case::new(c.label, c.x, c.cracks))
         .collect()
 }
 
@@ -61,6 +58,7 @@ pub(super) fn convert_sweeps(
     raw: &[RawSweep],
     pair: &PairParams,
     crack: &CrackPathParams,
+    params: &RawParams,
 ) -> Result<Vec<Sweep>, InputError> {
     let cx = SweepCx {
         ctx,
@@ -85,23 +83,41 @@ pub(super) fn convert_sweeps(
                 None,
             ));
         }
-        let (label, x_label, cases) = match (&s.single_crack, &s.scenario, &s.cases) {
-            (Some(sc), None, None) => single_crack(&cx, sc, &format!("{base}.single_crack"))?,
-            (None, Some(sc), None) => scenario(&cx, sc, &format!("{base}.scenario"))?,
-            (None, None, Some(list)) => {
-                let cases = explicit_cases(&cx, list, &format!("{base}.cases"))?;
-                (s.id.clone(), "Case".to_string(), cases)
-            }
-            _ => {
-                return Err(ctx.err(
-                    &base,
-                    "a sweep needs exactly one of `single_crack`, `scenario` or `cases`",
-                    Some(
-                        "e.g. `scenario: {number: 2}` or `single_crack: {clp_percent: [0, 25, 45]}`"
-                            .into(),
-                    ),
-                ));
-            }
+        let given = [
+            s.single_crack.is_some(),
+            s.scenario.is_some(),
+            s.cases.is_some(),
+            s.grid.is_some(),
+            s.zip.is_some(),
+        ];
+        if given.iter().filter(|&&g| g).count() != 1 {
+            return Err(ctx.err(
+                &base,
+                "a sweep needs exactly one of `single_crack`, `scenario`, `cases`, `grid` or `zip`",
+                Some(
+                    "e.g. `scenario: {number: 2}` or `single_crack: {clp_percent: [0, 25, 45]}`"
+                        .into(),
+                ),
+            ));
+        }
+        let mut axes = Vec::new();
+        let (label, x_label, cases) = if let Some(sc) = &s.single_crack {
+            single_crack(&cx, sc, &format!("{base}.single_crack"))?
+        } else if let Some(sc) = &s.scenario {
+            scenario(&cx, sc, &format!("{base}.scenario"))?
+        } else if let Some(list) = &s.cases {
+            let cases = explicit_cases(&cx, list, &format!("{base}.cases"))?;
+            (s.id.clone(), "Case".to_string(), cases)
+        } else {
+            let (how, list) = match (&s.grid, &s.zip) {
+                (Some(g), _) => (Combine::Product, g),
+                (_, Some(z)) => (Combine::Zip, z),
+                _ => unreachable!("exactly one generator is given"),
+            };
+            let (label, x_label, cases, a) =
+                grid::grid_cases(ctx, &base, how, list, pair, crack.path_length, params)?;
+            axes = a;
+            (label, x_label, cases)
         };
         if cases.len() > MAX_CASES {
             return Err(ctx.err(
@@ -115,6 +131,7 @@ pub(super) fn convert_sweeps(
             label: s.label.clone().unwrap_or(label),
             x_label: s.x_label.clone().unwrap_or(x_label),
             cases,
+            axes,
         });
     }
     Ok(out)
@@ -270,17 +287,17 @@ fn explicit_cases(cx: &SweepCx, list: &[RawCase], f: &str) -> Result<Vec<Case>, 
                 Some("x is the case's position on trend axes and fits, e.g. a CLP in % or a case number".into()),
             ));
         }
-        cases.push(Case {
-            label: c.label.clone().unwrap_or_else(|| {
+        cases.push(Case::new(
+            c.label.clone().unwrap_or_else(|| {
                 if k == 0 {
                     "healthy".into()
                 } else {
                     format!("case {k}")
                 }
             }),
-            x: c.x.unwrap_or(k as f64),
-            cracks: state,
-        });
+            c.x.unwrap_or(k as f64),
+            state,
+        ));
     }
     Ok(cases)
 }

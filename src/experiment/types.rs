@@ -7,6 +7,7 @@ use crate::params::{
     CrackPathParams, CrackState, ModelOptions, OperatingParams, PairParams, SimulationParams,
 };
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// Signal-analysis settings of an experiment (SI).
 #[derive(Debug, Clone, PartialEq)]
@@ -19,22 +20,72 @@ pub struct AnalysisParams {
     pub condition_max_frequency: f64,
 }
 
-/// One crack configuration of the pinion.
+/// One crack configuration of the pinion, with the operating point it runs at.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Case {
     pub label: String,
     /// Abscissa of the case in trend plots (CLP in %, number of cracked teeth, case number…).
     pub x: f64,
     pub cracks: CrackState,
+    /// Index (in its sweep) of the healthy case at the same operating point: the reference of
+    /// its residual and of every % change. 0 except in parameter grids.
+    pub reference: usize,
+    /// The case's own operating and simulation parameters when a grid varies them; None: the
+    /// experiment's.
+    pub params: Option<Arc<CaseParams>>,
+    /// The case's value on each of its sweep's grid axes (empty outside grids).
+    pub coords: Vec<f64>,
 }
 
-/// A named series of cases; case 0 is always the healthy reference.
+impl Case {
+    /// A case at the experiment's operating point, referenced to case 0.
+    pub fn new(label: String, x: f64, cracks: CrackState) -> Self {
+        Self {
+            label,
+            x,
+            cracks,
+            reference: 0,
+            params: None,
+            coords: Vec::new(),
+        }
+    }
+}
+
+/// The operating and simulation parameters of one grid case (SI), checked like the
+/// experiment's own.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseParams {
+    pub operating: OperatingParams,
+    pub simulation: SimulationParams,
+}
+
+/// One axis of a parameter grid: the parameter it varies (its YAML name) and its values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// e.g. `operating.shaft_frequency_hz`, `crack.clp_percent`.
+    pub parameter: String,
+    /// Axis label with unit, e.g. "Shaft frequency (Hz)".
+    pub label: String,
+    /// The axis's distinct values, in the order of first appearance.
+    pub values: Vec<f64>,
+}
+
+/// A named series of cases; case 0 is always healthy and the reference of the sweep.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sweep {
     pub id: String,
     pub label: String,
     pub x_label: String,
     pub cases: Vec<Case>,
+    /// The axes of a parameter grid (`grid:` or `zip:`); empty for the other sweeps.
+    pub axes: Vec<Axis>,
+}
+
+impl Sweep {
+    /// The index of the axis that varies `parameter`.
+    pub fn axis(&self, parameter: &str) -> Option<usize> {
+        self.axes.iter().position(|a| a.parameter == parameter)
+    }
 }
 
 /// A validated experiment, in SI units.
@@ -72,6 +123,23 @@ impl Experiment {
         hint: Option<String>,
     ) -> InputError {
         self.locator.err(field, message, hint)
+    }
+
+    /// The operating parameters of case `case` of sweep `sweep`: its own in a grid, else the
+    /// experiment's.
+    pub fn operating_of(&self, sweep: usize, case: usize) -> &OperatingParams {
+        match &self.sweeps[sweep].cases[case].params {
+            Some(p) => &p.operating,
+            None => &self.operating,
+        }
+    }
+
+    /// The simulation parameters of case `case` of sweep `sweep` (see [`Self::operating_of`]).
+    pub fn simulation_of(&self, sweep: usize, case: usize) -> &SimulationParams {
+        match &self.sweeps[sweep].cases[case].params {
+            Some(p) => &p.simulation,
+            None => &self.simulation,
+        }
     }
 }
 

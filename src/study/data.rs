@@ -8,7 +8,6 @@ use super::needs::Needs;
 use crate::contact::{self, ContactAnalysis, Fig5Cases, Fig5Study};
 use crate::dynamics::{self, Response};
 use crate::experiment::Experiment;
-use crate::params::CrackState;
 use crate::signal::indicators::{self, Indicators};
 use crate::signal::noise::{self, NoisyCase};
 use crate::signal::spectrum::{
@@ -213,7 +212,7 @@ impl<'a> StudyData<'a> {
         let DistinctStates {
             first: order,
             index: case_response,
-        } = DistinctStates::of(exp);
+        } = DistinctStates::simulations(exp);
         let batches: Vec<Vec<Result<Simulated, StudyError>>> = order
             .par_chunks(dynamics::LANES)
             .map(|chunk| {
@@ -221,8 +220,8 @@ impl<'a> StudyData<'a> {
                     .iter()
                     .map(|&(s, c)| dynamics::Case {
                         pair: &exp.pair,
-                        op: &exp.operating,
-                        sim: &exp.simulation,
+                        op: exp.operating_of(s, c),
+                        sim: exp.simulation_of(s, c),
                         opts: &exp.model,
                         stiffness: &self.stiffness[s][c].mesh,
                     })
@@ -257,36 +256,75 @@ impl<'a> StudyData<'a> {
     }
 
     /// Adds noise to every case and computes its residual, indicators and spectra (one FFT plan
-    /// for the whole experiment).
+    /// per record length and sample rate). Each case's residual and indicators are taken
+    /// against its healthy reference (case 0 outside parameter grids), at its own SNR and seed.
     pub fn analyse(&mut self) -> Result<(), StudyError> {
         let exp = self.exp;
         let case_response = &self.case_response;
         let clean = &self.clean;
-        let n = clean.first().map(|c| c.len()).unwrap_or(0);
-        let analyzer = SpectrumAnalyzer::new(n, exp.simulation.sample_rate)
-            .map_err(|e| StudyError::Signal(e.to_string()))?;
+        let signal_err = |e: &dyn std::fmt::Display| StudyError::Signal(e.to_string());
+        // one analyzer per (record length, sample rate); the experiment's first, as before
+        let mut analyzers: Vec<SpectrumAnalyzer> = Vec::new();
+        let first_len = clean.first().map(|c| c.len()).unwrap_or(0);
+        let mut wanted = vec![(first_len, exp.simulation.sample_rate)];
+        for (s, row) in case_response.iter().enumerate() {
+            for (c, &ri) in row.iter().enumerate() {
+                wanted.push((clean[ri].len(), exp.simulation_of(s, c).sample_rate));
+            }
+        }
+        for (n, fs) in wanted {
+            if !analyzers
+                .iter()
+                .any(|a| a.len() == n && a.fs().to_bits() == fs.to_bits())
+            {
+                analyzers.push(SpectrumAnalyzer::new(n, fs).map_err(|e| signal_err(&e))?);
+            }
+        }
+        let analyzer_of = |n: usize, fs: f64| {
+            analyzers
+                .iter()
+                .find(|a| a.len() == n && a.fs().to_bits() == fs.to_bits())
+                .ok_or_else(|| StudyError::Internal(format!("no FFT plan for {n} samples")))
+        };
         // `snr_db: .inf` means no noise (docs/experiments.md): at the largest finite SNR,
         // 10^(SNR/10) overflows, σ = 0 and the noise step adds exactly zero
-        let snr = match exp.simulation.snr_db {
+        let snr_of = |s: usize, c: usize| match exp.simulation_of(s, c).snr_db {
             f64::INFINITY => f64::MAX,
             snr => snr,
         };
-        let seed = exp.simulation.seed;
-        let signal_err = |e: &dyn std::fmt::Display| StudyError::Signal(e.to_string());
         let mut signals = Vec::new();
         for (s, row) in case_response.iter().enumerate() {
-            let healthy = &clean[row[0]];
-            // σ of n₂ once per sweep; the indicators of every case against the RMS of the
-            // healthy case's own noisy signals, computed once (the same numbers as per case)
-            let h = noise::HealthySignal::new(healthy, snr).map_err(|e| signal_err(&e))?;
-            let one = |c: usize, ri: usize| -> Result<SignalCase, StudyError> {
+            let sweep = &exp.sweeps[s];
+            // σ of n₂ once per (healthy reference, SNR); outside grids, once per sweep
+            let mut healthy: Vec<(usize, u64, noise::HealthySignal<'_>)> = Vec::new();
+            for c in 0..row.len() {
+                let (r, snr) = (sweep.cases[c].reference, snr_of(s, c));
+                if !healthy
+                    .iter()
+                    .any(|(hr, hs, _)| *hr == r && *hs == snr.to_bits())
+                {
+                    let h = noise::HealthySignal::new(&clean[row[r]], snr)
+                        .map_err(|e| signal_err(&e))?;
+                    healthy.push((r, snr.to_bits(), h));
+                }
+            }
+            let one = |c: usize| -> Result<SignalCase, StudyError> {
+                let ri = row[c];
                 let x = &clean[ri];
+                let (r, snr) = (sweep.cases[c].reference, snr_of(s, c));
+                let h = healthy
+                    .iter()
+                    .find(|(hr, hs, _)| *hr == r && *hs == snr.to_bits())
+                    .map(|(_, _, h)| h)
+                    .ok_or_else(|| StudyError::Internal("no healthy reference".into()))?;
+                let sim = exp.simulation_of(s, c);
+                let analyzer = analyzer_of(x.len(), sim.sample_rate)?;
                 let (mut original, mut residual) = (Vec::new(), Vec::new());
                 let info = noise::noisy_case_into(
                     x,
-                    &h,
+                    h,
                     snr,
-                    seed,
+                    sim.seed,
                     noise_case_key(s, c),
                     &mut original,
                     &mut residual,
@@ -329,32 +367,40 @@ impl<'a> StudyData<'a> {
                     },
                 })
             };
-            let mut first = one(0, row[0])?;
-            first.original = indicators::reference_indicators(&first.noisy.original).ok();
-            first.residual = indicators::reference_indicators(&first.noisy.residual).ok();
-            // case_indicators' reference: the RMS of the healthy noisy signal (None: undefined)
-            let rms_orig = indicators::rms(&first.noisy.original).ok();
-            let rms_res = indicators::rms(&first.noisy.residual).ok();
+            let mut cases: Vec<SignalCase> = (0..row.len())
+                .into_par_iter()
+                .map(one)
+                .collect::<Result<_, StudyError>>()?;
+            // case_indicators' reference: the RMS of the healthy case's noisy signals (None:
+            // undefined); a healthy reference takes its own RMS
+            let rms: Vec<(Option<f64>, Option<f64>)> = cases
+                .iter()
+                .enumerate()
+                .map(|(c, sc)| match sweep.cases[c].reference == c {
+                    true => (
+                        indicators::rms(&sc.noisy.original).ok(),
+                        indicators::rms(&sc.noisy.residual).ok(),
+                    ),
+                    false => (None, None),
+                })
+                .collect();
             let against = |x: &[f64], rms_h: Option<f64>| {
                 rms_h.and_then(|r| indicators::indicators(x, r).ok())
             };
-            let rest: Vec<SignalCase> = row[1..]
-                .par_iter()
-                .enumerate()
-                .map(|(i, &ri)| {
-                    let mut case = one(i + 1, ri)?;
-                    case.original = against(&case.noisy.original, rms_orig);
-                    case.residual = against(&case.noisy.residual, rms_res);
-                    Ok(case)
-                })
-                .collect::<Result<_, StudyError>>()?;
-            let mut cases = Vec::with_capacity(row.len());
-            cases.push(first);
-            cases.extend(rest);
+            cases.par_iter_mut().enumerate().for_each(|(c, case)| {
+                let r = sweep.cases[c].reference;
+                if r == c {
+                    case.original = indicators::reference_indicators(&case.noisy.original).ok();
+                    case.residual = indicators::reference_indicators(&case.noisy.residual).ok();
+                } else {
+                    case.original = against(&case.noisy.original, rms[r].0);
+                    case.residual = against(&case.noisy.residual, rms[r].1);
+                }
+            });
             signals.push(cases);
         }
         self.signals = signals;
-        self.analyzer = Some(analyzer);
+        self.analyzer = analyzers.into_iter().next();
         Ok(())
     }
 
@@ -406,7 +452,7 @@ impl<'a> StudyData<'a> {
     ) -> Option<Vec<SpectralPeak>> {
         let spec = self.signals.get(sweep)?.get(case)?.spectrum(s);
         Some(spec.harmonic_peaks(
-            self.exp.operating.shaft_frequency,
+            self.exp.operating_of(sweep, case).shaft_frequency,
             band[0],
             band[1],
             MinProminence::RelativeToBandMax(self.exp.analysis.peak_prominence_ratio),
@@ -434,8 +480,44 @@ pub struct DistinctStates {
 }
 
 impl DistinctStates {
+    /// The distinct crack states (what the mesh stiffness depends on).
     pub fn of(exp: &Experiment) -> Self {
-        let key = |c: &CrackState| c.lengths.iter().map(|q| q.to_bits()).collect::<Vec<u64>>();
+        Self::by(exp, |_, _, case| {
+            case.cracks.lengths.iter().map(|q| q.to_bits()).collect()
+        })
+    }
+
+    /// The distinct simulations: crack state and the case's operating point (the operating
+    /// parameters and the simulation's sampling), bit-exact; the noise settings do not count.
+    pub fn simulations(exp: &Experiment) -> Self {
+        Self::by(exp, |s, c, case| {
+            let mut key: Vec<u64> = case.cracks.lengths.iter().map(|q| q.to_bits()).collect();
+            if case.params.is_some() {
+                let (o, m) = (exp.operating_of(s, c), exp.simulation_of(s, c));
+                key.extend(
+                    [
+                        o.input_torque,
+                        o.load_torque,
+                        o.shaft_frequency,
+                        o.friction_coefficient,
+                        o.bearing_stiffness,
+                        o.bearing_damping,
+                        o.mesh_damping,
+                        m.sample_rate,
+                        m.phase_offset,
+                    ]
+                    .map(f64::to_bits),
+                );
+                key.extend([m.revolutions, m.kept_revolutions].map(u64::from));
+            }
+            key
+        })
+    }
+
+    fn by(
+        exp: &Experiment,
+        key: impl Fn(usize, usize, &crate::experiment::Case) -> Vec<u64>,
+    ) -> Self {
         let mut seen: HashMap<Vec<u64>, usize> = HashMap::new();
         let mut first = Vec::new();
         let index = exp
@@ -449,7 +531,7 @@ impl DistinctStates {
                     .enumerate()
                     .map(|(c, case)| {
                         let n = first.len();
-                        *seen.entry(key(&case.cracks)).or_insert_with(|| {
+                        *seen.entry(key(s, c, case)).or_insert_with(|| {
                             first.push((s, c));
                             n
                         })
@@ -489,6 +571,10 @@ impl MetricSource for StudyData<'_> {
 
     fn x(&self, sweep: usize, case: usize) -> f64 {
         self.exp.sweeps[sweep].cases[case].x
+    }
+
+    fn reference(&self, sweep: usize, case: usize) -> usize {
+        self.exp.sweeps[sweep].cases[case].reference
     }
 
     fn sweep_id(&self, sweep: usize) -> &str {

@@ -229,6 +229,10 @@ pub trait MetricSource {
     fn value(&self, sweep: usize, case: usize, signal: SignalKind, metric: Metric) -> Option<f64>;
     fn case_count(&self, sweep: usize) -> usize;
     fn x(&self, sweep: usize, case: usize) -> f64;
+    /// The healthy case at the same operating point (case 0 outside parameter grids).
+    fn reference(&self, _sweep: usize, _case: usize) -> usize {
+        0
+    }
     fn sweep_id(&self, sweep: usize) -> &str;
     fn cracked_teeth(&self, sweep: usize, case: usize) -> usize;
     /// Number of spectral peaks in a band (Hz) under the experiment's prominence rule.
@@ -241,8 +245,8 @@ pub trait MetricSource {
     ) -> Option<usize>;
     fn scalar(&self, metric: ScalarMetric) -> Option<f64>;
 
-    /// A metric as the requested quantity, relative to the healthy case 0 of its sweep
-    /// ([`Quantity::apply`]).
+    /// A metric as the requested quantity, relative to the healthy reference of the case (case
+    /// 0 of its sweep outside parameter grids) ([`Quantity::apply`]).
     fn quantity(
         &self,
         sweep: usize,
@@ -254,7 +258,7 @@ pub trait MetricSource {
         let v = self.value(sweep, case, signal, metric)?;
         let healthy = match q {
             Quantity::Value => None,
-            _ => self.value(sweep, 0, signal, metric),
+            _ => self.value(sweep, self.reference(sweep, case), signal, metric),
         };
         q.apply(v, healthy)
     }

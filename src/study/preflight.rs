@@ -97,16 +97,27 @@ pub const MAX_SIMULATED_SAMPLES: f64 = 1e7;
 
 /// Every simulation's record is held until the analysis: their total is bounded.
 fn simulation_budget(exp: &Experiment) -> Result<(), InputError> {
-    let sims = super::data::DistinctStates::of(exp).first.len();
-    let s = &exp.simulation;
-    let kept =
-        (s.sample_rate / exp.operating.shaft_frequency).round() * f64::from(s.kept_revolutions);
-    if sims as f64 * kept > MAX_SIMULATED_SAMPLES {
+    let first = super::data::DistinctStates::simulations(exp).first;
+    let sims = first.len();
+    let kept_of = |s: &crate::params::SimulationParams, f: f64| {
+        (s.sample_rate / f).round() * f64::from(s.kept_revolutions)
+    };
+    let total: f64 = first
+        .iter()
+        .map(|&(sw, c)| {
+            kept_of(
+                exp.simulation_of(sw, c),
+                exp.operating_of(sw, c).shaft_frequency,
+            )
+        })
+        .sum();
+    let kept = kept_of(&exp.simulation, exp.operating.shaft_frequency);
+    if total > MAX_SIMULATED_SAMPLES {
         return Err(exp.error(
             "sweeps",
             format!(
-                "experiment `{}`: {sims} distinct crack cases × {kept} kept samples each are more than the {MAX_SIMULATED_SAMPLES:e} samples one experiment may simulate",
-                exp.id
+                "experiment `{}`: {sims} distinct simulations of {} kept samples in all ({kept} per case at the experiment's operating point) are more than the {MAX_SIMULATED_SAMPLES:e} samples one experiment may simulate",
+                exp.id, total
             ),
             Some("use fewer cases, fewer kept_revolutions or a lower sample_rate_hz, or split the study into several experiments".into()),
         ));
@@ -192,17 +203,49 @@ fn sampling(
     let kmax = (0..3600)
         .map(|i| table.total(2.0 * std::f64::consts::PI * i as f64 / 3600.0))
         .fold(0.0, f64::max);
-    crate::dynamics::check_sampling(&exp.pair, &exp.operating, &exp.simulation, mesh, kmax).map_err(
-        |e| match &e {
-            crate::dynamics::DynamicsError::Parameter { field, reason } => exp.error(
-                field,
-                format!("experiment `{}`: {reason}", exp.id),
-                Some(format!(
-                    "RK4 at the sample rate must resolve the stiffest healthy mesh; keep sample_rate_hz a whole multiple of the shaft frequency ({} Hz)",
-                    exp.operating.shaft_frequency
-                )),
-            ),
-            other => exp.error("simulation", format!("experiment `{}`: {other}", exp.id), None),
-        },
-    )
+    // the experiment's operating point, then each grid case's own (once per parameter set)
+    let mut points: Vec<(Option<(usize, usize)>, &crate::experiment::CaseParams)> = Vec::new();
+    for (i, sw) in exp.sweeps.iter().enumerate() {
+        for (c, case) in sw.cases.iter().enumerate() {
+            if let Some(p) = &case.params
+                && !points.iter().any(|(_, q)| std::ptr::eq(*q, &**p))
+            {
+                points.push((Some((i, c)), p));
+            }
+        }
+    }
+    let own = crate::experiment::CaseParams {
+        operating: exp.operating.clone(),
+        simulation: exp.simulation.clone(),
+    };
+    points.insert(0, (None, &own));
+    for (at, p) in points {
+        crate::dynamics::check_sampling(&exp.pair, &p.operating, &p.simulation, mesh, kmax)
+            .map_err(|e| match (&e, at) {
+                (crate::dynamics::DynamicsError::Parameter { field, reason }, None) => exp.error(
+                    field,
+                    format!("experiment `{}`: {reason}", exp.id),
+                    Some(format!(
+                        "RK4 at the sample rate must resolve the stiffest healthy mesh; keep sample_rate_hz a whole multiple of the shaft frequency ({} Hz)",
+                        exp.operating.shaft_frequency
+                    )),
+                ),
+                (crate::dynamics::DynamicsError::Parameter { field, reason }, Some((i, c))) => {
+                    exp.error(
+                        &format!("sweeps[{i}]"),
+                        format!(
+                            "experiment `{}`, sweep `{}`, case {c} ({}): `{field}`: {reason}",
+                            exp.id, exp.sweeps[i].id, exp.sweeps[i].cases[c].label
+                        ),
+                        Some(
+                            "RK4 at the sample rate must resolve the stiffest healthy mesh at every operating point of the grid".into(),
+                        ),
+                    )
+                }
+                (other, _) => {
+                    exp.error("simulation", format!("experiment `{}`: {other}", exp.id), None)
+                }
+            })?;
+    }
+    Ok(())
 }
