@@ -79,6 +79,9 @@ pub enum FigureKind {
     Spectrum,
     /// Geometry drawing with equal axis scales.
     Drawing,
+    /// A value over two axes (`src/report/heatmap.rs`): each series is one row of cells, its
+    /// name the row's y value, its x the column values and its y the cell values (NaN: none).
+    HeatMap,
 }
 
 /// How one series is drawn.

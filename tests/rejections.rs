@@ -42,6 +42,9 @@ fn load(dir: &Path, name: &str, body: &str) -> Result<(), InputError> {
     study::load_all(&[p]).map(|_| ())
 }
 
+/// A 2 × 2 grid `g` over the shaft frequency and the CLP.
+const GRID: &str = "  - id: g\n    grid:\n      - {parameter: operating.shaft_frequency_hz, values: [20, 40]}\n      - {parameter: crack.clp_percent, values: [0, 45]}\n";
+
 /// (what, YAML, field, fragment of the message or the hint). A mapping's position is that of
 /// its first entry, so the marker sits on that line.
 fn cases() -> Vec<(&'static str, String, &'static str, &'static str)> {
@@ -335,6 +338,232 @@ fn cases() -> Vec<(&'static str, String, &'static str, &'static str)> {
             sweep(&format!("  - id: x{r}\n")),
             "sweeps[2]",
             "exactly one of",
+        ),
+        // parameter grids
+        (
+            "grid: unknown parameter",
+            sweep(&format!(
+                "  - id: g\n    grid:\n      - {{parameter: operating.shaft_speed_hz, values: [10]}}{r}\n"
+            )),
+            "sweeps[2].grid[0].parameter",
+            "did you mean `operating.shaft_frequency_hz`",
+        ),
+        (
+            "grid: empty list",
+            sweep(&format!(
+                "  - id: g\n    grid:\n      - {{parameter: crack.clp_percent, values: []}}{r}\n"
+            )),
+            "sweeps[2].grid[0].values",
+            "the list of values is empty",
+        ),
+        (
+            "grid: no axes",
+            sweep(&format!("  - id: g\n    grid: []{r}\n")),
+            "sweeps[2].grid",
+            "has no axes",
+        ),
+        (
+            "grid: a parameter twice",
+            sweep(&format!(
+                "  - id: g\n    grid:\n      - {{parameter: crack.clp_percent, values: [0]}}\n      - {{parameter: crack.clp_percent, values: [0, 5]}}{r}\n"
+            )),
+            "sweeps[2].grid[1].parameter",
+            "already an axis",
+        ),
+        (
+            "zip: mixed lengths",
+            sweep(&format!(
+                "  - id: g\n    zip:\n      - {{parameter: operating.input_torque_nm, values: [25, 50]}}\n      - {{parameter: crack.clp_percent, values: [0, 0, 0]}}{r}\n"
+            )),
+            "sweeps[2].zip[1].values",
+            "must have the same length",
+        ),
+        (
+            "grid: product above the sweep limit",
+            sweep(&format!(
+                "  - id: g\n    grid:\n      - {{parameter: operating.input_torque_nm, values: [{}]}}{r}\n      - {{parameter: operating.friction_coefficient, values: [{}]}}\n      - {{parameter: crack.clp_percent, values: [0, 5]}}\n",
+                (1..=100)
+                    .map(|v| v.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                (0..100)
+                    .map(|v| format!("0.00{v}"))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            )),
+            "sweeps[2].grid",
+            "100 × 100 × 2 = 20000 cases are more than the 10000",
+        ),
+        (
+            "grid: generator and grid together",
+            sweep(&format!(
+                "  - id: g{r}\n    single_crack: {{clp_percent: [0]}}\n    grid:\n      - {{parameter: crack.clp_percent, values: [0]}}\n"
+            )),
+            "sweeps[2]",
+            "exactly one of",
+        ),
+        (
+            "grid: a case's parameter out of range",
+            sweep(&format!(
+                "  - id: g\n    grid:\n      - {{parameter: operating.friction_coefficient, values: [0.1, 2]}}{r}\n"
+            )),
+            "sweeps[2].grid[0].values[1]",
+            "2 is out of range",
+        ),
+        (
+            "grid: a speed the sample rate does not divide",
+            sweep(&format!(
+                "  - id: g\n    grid:\n      - {{parameter: operating.shaft_frequency_hz, values: [40, 7]}}{r}\n"
+            )),
+            "sweeps[2].grid[0].values[1]",
+            "must be a whole number",
+        ),
+        (
+            "grid: a tooth that does not exist",
+            sweep(&format!(
+                "  - id: g\n    grid:\n      - {{parameter: crack.tooth, values: [1, 26]}}{r}\n"
+            )),
+            "sweeps[2].grid[0].values[1]",
+            "tooth #26 does not exist",
+        ),
+        (
+            "grid: a CLP out of range",
+            sweep(&format!(
+                "  - id: g\n    grid:\n      - {{parameter: crack.clp_percent, values: [0, 120]}}{r}\n"
+            )),
+            "sweeps[2].grid[0].values[1]",
+            "out of range",
+        ),
+        (
+            "grid: the first axis (the cases' x) too large",
+            sweep(&format!(
+                "  - id: g\n    grid:\n      - {{parameter: operating.bearing_stiffness_n_per_m, values: [6.56e8]}}{r}\n"
+            )),
+            "sweeps[2].grid[0].values[0]",
+            "put an axis with smaller values first",
+        ),
+        (
+            "grid: a seed that is not whole",
+            sweep(&format!(
+                "  - id: g\n    grid:\n      - {{parameter: simulation.seed, values: [1, 2.5]}}{r}\n"
+            )),
+            "sweeps[2].grid[0].values[1]",
+            "is not a seed",
+        ),
+        (
+            "grid: case 0 cracked",
+            sweep(&format!(
+                "  - id: g\n    grid:\n      - {{parameter: crack.clp_percent, values: [15, 30]}}{r}\n"
+            )),
+            "sweeps[2].grid",
+            "case 0 must be healthy",
+        ),
+        (
+            "zip: no healthy case at an operating point",
+            sweep(&format!(
+                "  - id: g\n    zip:\n      - {{parameter: operating.shaft_frequency_hz, values: [40, 20]}}{r}\n      - {{parameter: crack.clp_percent, values: [0, 30]}}\n"
+            )),
+            "sweeps[2].zip",
+            "no healthy case at the same operating point",
+        ),
+        (
+            "grid: RK4 does not resolve a case's bearing stiffness",
+            doc(
+                "",
+                &format!(
+                    "  - id: g{r}\n    grid:\n      - {{parameter: crack.clp_percent, values: [0]}}\n      - {{parameter: operating.bearing_stiffness_n_per_m, values: [6.56e8, 1e14]}}\n"
+                ),
+                "  - {kind: indicator_trend, id: i, sweep: g, signal: residual, quantity: value}\n",
+                "",
+            ),
+            "sweeps[2]",
+            "case 1",
+        ),
+        (
+            "trend x: not an axis",
+            doc(
+                "",
+                GRID,
+                &format!(
+                    "  - {{kind: indicator_trend, id: i, sweep: g, signal: residual, quantity: value, x: crack.tooth}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].x",
+            "has no axis `crack.tooth`",
+        ),
+        (
+            "trend x: a sweep that is not a grid",
+            output(&format!(
+                "  - {{kind: indicator_trend, id: i, sweep: clp, signal: residual, quantity: value, x: crack.clp_percent}}{r}\n"
+            )),
+            "outputs[1].x",
+            "is not a parameter grid",
+        ),
+        (
+            "trend series: the x axis again",
+            doc(
+                "",
+                GRID,
+                &format!(
+                    "  - {{kind: indicator_trend, id: i, sweep: g, signal: residual, quantity: value, x: crack.clp_percent, series: crack.clp_percent}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].series",
+            "already the x axis",
+        ),
+        (
+            "trend x: other axes would mix into one line",
+            doc(
+                "",
+                GRID,
+                &format!(
+                    "  - {{kind: indicator_trend, id: i, sweep: g, signal: residual, quantity: value, x: crack.clp_percent}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].x",
+            "give `series: operating.shaft_frequency_hz`",
+        ),
+        (
+            "map: the same axis twice",
+            doc(
+                "",
+                GRID,
+                &format!(
+                    "  - {{kind: indicator_map, id: m, sweep: g, signal: residual, indicator: ku, x: crack.clp_percent, y: crack.clp_percent}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].y",
+            "already the x axis",
+        ),
+        (
+            "map: unknown indicator",
+            doc(
+                "",
+                GRID,
+                &format!(
+                    "  - {{kind: indicator_map, id: m, sweep: g, signal: residual, indicator: kurt, x: crack.clp_percent, y: operating.shaft_frequency_hz}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].indicator",
+            "unknown indicator `kurt`",
+        ),
+        (
+            "map: a third axis mixes into the cells",
+            doc(
+                "",
+                "  - id: g\n    grid:\n      - {parameter: operating.shaft_frequency_hz, values: [20, 40]}\n      - {parameter: simulation.seed, values: [1, 2]}\n      - {parameter: crack.clp_percent, values: [0, 45]}\n",
+                &format!(
+                    "  - {{kind: indicator_map, id: m, sweep: g, signal: residual, indicator: ku, x: crack.clp_percent, y: operating.shaft_frequency_hz}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].y",
+            "fall in the same cell",
         ),
         (
             "single crack tooth",

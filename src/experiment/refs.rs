@@ -122,6 +122,31 @@ impl<'a> ItemCheck<'a> {
             .collect()
     }
 
+    /// The index of the grid axis `parameter` of a sweep (`x:`, `series:` of a trend, the axes
+    /// of a map).
+    pub fn axis(&self, sweep: usize, parameter: &str, name: &str) -> Result<usize, InputError> {
+        let s = &self.exp.sweeps[sweep];
+        let names: Vec<&str> = s.axes.iter().map(|a| a.parameter.as_str()).collect();
+        s.axis(parameter).ok_or_else(|| {
+            self.err(
+                name,
+                if names.is_empty() {
+                    format!(
+                        "sweep `{}` is not a parameter grid: it has no axis `{parameter}`",
+                        s.id
+                    )
+                } else {
+                    format!("sweep `{}` has no axis `{parameter}`", s.id)
+                },
+                Some(if names.is_empty() {
+                    "axes come from a sweep's `grid:` or `zip:` (docs/experiments.md)".into()
+                } else {
+                    super::locator::hint_names(parameter, &names)
+                }),
+            )
+        })
+    }
+
     /// A case of a sweep.
     pub fn case(&self, sweep: usize, case: usize, name: &str) -> Result<usize, InputError> {
         let s = &self.exp.sweeps[sweep];

@@ -2,6 +2,7 @@
 //! written atomically into the output directory. Nothing physical is computed here.
 
 pub mod csv;
+pub mod heatmap;
 pub mod html;
 pub mod plot;
 

@@ -125,6 +125,9 @@ pub fn y_extent(fig: &Figure) -> Option<[f64; 2]> {
 
 /// Renders one figure on a given canvas, with an optional shared y range.
 pub fn render_placed(fig: &Figure, place: Placement) -> Result<String, String> {
+    if fig.kind == FigureKind::HeatMap {
+        return super::heatmap::render(fig, place.width, place.height);
+    }
     let frame = Frame::new(fig, place);
     let e = |e: String| format!("figure `{}`: {e}", fig.id);
     let axes = layer(frame.w, frame.h, |root| frame.draw_axes(root, fig)).map_err(e)?;

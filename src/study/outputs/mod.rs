@@ -51,6 +51,7 @@ macro_rules! registry {
     };
 }
 
+mod axes;
 mod kind;
 
 registry! {
@@ -66,6 +67,7 @@ registry! {
     dynamics_summary::DynamicsSummary,
     time_signal::TimeSignal,
     indicator_trend::IndicatorTrend,
+    indicator_map::IndicatorMap,
     spectrum::Spectrum,
     spectral_peak_trend::SpectralPeakTrend,
     condition_trend::ConditionTrend,
