@@ -218,8 +218,9 @@ pub(super) fn grid_cases(
         .collect();
     let base_op = raw.operating.clone().unwrap_or_default();
     let base_sim = raw.simulation.clone().unwrap_or_default();
-    let mut converted: HashMap<Vec<usize>, Arc<CaseParams>> = HashMap::new();
-    let mut healthy_at: HashMap<Vec<usize>, usize> = HashMap::new();
+    // keyed by the values (bit-exact) of the case's operating and simulation axes
+    let mut converted: HashMap<Vec<u64>, Arc<CaseParams>> = HashMap::new();
+    let mut healthy_at: HashMap<Vec<u64>, usize> = HashMap::new();
     let mut cases = Vec::new();
     for (k, idx) in expand(&lengths, how).into_iter().enumerate() {
         let coords: Vec<f64> = idx
@@ -243,7 +244,7 @@ pub(super) fn grid_cases(
             .map(|(p, &v)| p.short.replace("{}", &short_num(v)))
             .collect::<Vec<_>>()
             .join(", ");
-        let key: Vec<usize> = op_axes.iter().map(|&j| idx[j]).collect();
+        let key: Vec<u64> = op_axes.iter().map(|&j| coords[j].to_bits()).collect();
         let params_of = if op_axes.is_empty() {
             None
         } else if let Some(p) = converted.get(&key) {

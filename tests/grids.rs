@@ -1,0 +1,145 @@
+//! Parameter grids end to end: the cases a grid expands to, with their own operating
+//! parameters, and the physics responding to them (the mesh frequency follows the shaft speed).
+
+use gearcrack::experiment;
+use gearcrack::results::Figure;
+use gearcrack::study;
+use std::path::{Path, PathBuf};
+
+/// Writes `body` next to a copy of the paper's base file and loads it through the study
+/// (with the preflight).
+fn load(dir: &Path, body: &str) -> experiment::Experiment {
+    let base = dir.join("base");
+    std::fs::create_dir_all(&base).unwrap();
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    std::fs::copy(
+        root.join("experiments/base/paper.yaml"),
+        base.join("paper.yaml"),
+    )
+    .unwrap();
+    let p = dir.join("grid.yaml");
+    std::fs::write(&p, body).unwrap();
+    study::load_all(&[p]).unwrap().remove(0)
+}
+
+const GRID: &str = "title: grid
+base: base/paper.yaml
+simulation: {snr_db: .inf}
+sweeps:
+  - id: g
+    grid:
+      - {parameter: operating.shaft_frequency_hz, values: [20, 40]}
+      - {parameter: crack.clp_percent, values: [0, 15, 30]}
+outputs:
+  - {kind: spectrum, id: slow-mesh, sweep: g, case: 0, signal: original, band_khz: [0.4, 0.6]}
+  - {kind: spectrum, id: fast-near-slow-mesh, sweep: g, case: 3, signal: original, band_khz: [0.4, 0.6]}
+  - {kind: spectrum, id: fast-mesh, sweep: g, case: 3, signal: original, band_khz: [0.8, 1.2]}
+  - {kind: indicator_map, id: map, sweep: g, signal: original, indicator: rms, x: crack.clp_percent, y: operating.shaft_frequency_hz}
+";
+
+#[test]
+fn a_two_by_three_grid_gives_six_cases_with_their_own_parameters() {
+    let dir = tempfile::tempdir().unwrap();
+    let exp = load(dir.path(), GRID);
+    let sw = &exp.sweeps[0];
+    assert_eq!(sw.cases.len(), 6);
+    let pl = exp.crack_path.path_length;
+    for (k, case) in sw.cases.iter().enumerate() {
+        // the last axis varies fastest
+        let (f, clp) = ([20.0, 40.0][k / 3], [0.0, 15.0, 30.0][k % 3]);
+        assert_eq!(case.coords, vec![f, clp], "case {k}");
+        assert_eq!(exp.operating_of(0, k).shaft_frequency, f, "case {k}");
+        assert!((case.cracks.lengths[0] - clp / 100.0 * pl).abs() < 1e-15);
+        assert!(case.cracks.lengths[1..].iter().all(|&q| q == 0.0));
+        // each case's reference is the healthy case at its own speed
+        assert_eq!(case.reference, 3 * (k / 3), "case {k}");
+        // what the grid does not vary is the experiment's
+        assert_eq!(exp.simulation_of(0, k), &exp.simulation);
+        assert_eq!(
+            exp.operating_of(0, k).input_torque,
+            exp.operating.input_torque
+        );
+    }
+    assert_eq!(sw.axes[0].values, vec![20.0, 40.0]);
+    assert_eq!(sw.axes[1].label, "CLP (%)");
+}
+
+#[test]
+fn the_load_torque_follows_a_zipped_input_torque() {
+    let dir = tempfile::tempdir().unwrap();
+    let exp = load(
+        dir.path(),
+        "title: zip
+base: base/paper.yaml
+operating: {load_torque_nm: 60}
+sweeps:
+  - id: z
+    zip:
+      - {parameter: operating.input_torque_nm, values: [50, 25, 25]}
+      - {parameter: simulation.seed, values: [1, 1, 1]}
+      - {parameter: crack.clp_percent, values: [0, 0, 30]}
+outputs:
+  - {kind: crack_cases, id: t, sweep: z}
+",
+    );
+    let sw = &exp.sweeps[0];
+    assert_eq!(sw.cases.len(), 3);
+    for (k, t1) in [50.0, 25.0, 25.0].into_iter().enumerate() {
+        let op = exp.operating_of(0, k);
+        assert_eq!(op.input_torque, t1);
+        assert!(
+            (op.load_torque - t1 * 30.0 / 25.0).abs() < 1e-12,
+            "case {k}"
+        );
+    }
+    assert_eq!(exp.simulation_of(0, 2).seed, 1);
+    // case 2 (T1 25 N m, CLP 30 %) is referenced to the healthy case at 25 N m
+    assert_eq!(
+        sw.cases.iter().map(|c| c.reference).collect::<Vec<_>>(),
+        vec![0, 1, 1]
+    );
+}
+
+/// The largest amplitude of a spectrum figure and its frequency (Hz).
+fn peak(f: &Figure) -> (f64, f64) {
+    let s = &f.series[0];
+    s.x.iter().zip(&s.y).fold(
+        (0.0, f64::NAN),
+        |(a, fr), (&x, &y)| {
+            if y > a { (y, 1e3 * x) } else { (a, fr) }
+        },
+    )
+}
+
+#[test]
+fn the_mesh_frequency_peak_follows_the_shaft_speed() {
+    let dir = tempfile::tempdir().unwrap();
+    let exp = load(dir.path(), GRID);
+    let (r, _) = study::run(&exp, &|| {}).unwrap();
+    let fig = |id: &str| r.figures.iter().find(|f| f.id == id).unwrap();
+    let zp = f64::from(exp.pair.pinion.teeth);
+    // the mesh frequency Z_p·f_s: 500 Hz at 20 Hz, 1000 Hz at 40 Hz (Δf = f_s/2 here)
+    let (a_slow, f_slow) = peak(fig("slow-mesh"));
+    let (a_fast, f_fast) = peak(fig("fast-mesh"));
+    assert!(
+        (f_slow - zp * 20.0).abs() < 1e-6,
+        "slow peak at {f_slow} Hz"
+    );
+    assert!(
+        (f_fast - zp * 40.0).abs() < 1e-6,
+        "fast peak at {f_fast} Hz"
+    );
+    // at 40 Hz nothing of the 20 Hz mesh remains near 500 Hz
+    let (a_near, _) = peak(fig("fast-near-slow-mesh"));
+    assert!(a_near < 0.1 * a_fast, "{a_near} vs {a_fast}");
+    assert!(a_slow > 0.0);
+    // the map's rows are the speeds, its columns the CLPs
+    let map = fig("map");
+    assert_eq!(map.series.len(), 2);
+    assert_eq!(map.series[0].x, vec![0.0, 15.0, 30.0]);
+    assert!(
+        map.series
+            .iter()
+            .all(|s| s.y.iter().all(|v| v.is_finite() && *v > 0.0))
+    );
+}
