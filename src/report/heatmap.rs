@@ -230,9 +230,9 @@ mod tests {
         let svg = render(&fig, 960, 540).unwrap();
         assert!(svg.starts_with("<svg") && svg.contains("class=\"fig heatmap\""));
         for t in ["6.5", "3.1", "Shaft frequency (Hz)", "CLP (%)", "45", "20"] {
-            assert!(svg.contains(&format!(">{t}<")), "{t} missing");
+            assert!(svg.lines().any(|l| l.trim() == t), "{t} missing");
         }
         // the empty cell is grey, the extremes are the ends of the colour scale
-        assert!(svg.contains("#DCDCDC") || svg.contains("rgb(220,220,220)"));
+        assert!(svg.contains("fill=\"#DCDCDC\""));
     }
 }
