@@ -527,6 +527,32 @@ fn cases() -> Vec<(&'static str, String, &'static str, &'static str)> {
             "give `series: operating.shaft_frequency_hz`",
         ),
         (
+            "noise sensitivity over a grid of operating points",
+            doc(
+                "",
+                GRID,
+                &format!(
+                    "  - {{kind: noise_sensitivity, id: n, sweep: g, signal: residual, quantity: value, seeds: 3}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].sweep",
+            "varies operating.shaft_frequency_hz",
+        ),
+        (
+            "condition trend over a grid of operating points",
+            doc(
+                "",
+                GRID,
+                &format!(
+                    "  - {{kind: condition_trend, id: n, sweeps: [clp, g], quantity: value}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].sweeps[1]",
+            "varies operating.shaft_frequency_hz",
+        ),
+        (
             "map: the same axis twice",
             doc(
                 "",

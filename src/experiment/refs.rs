@@ -147,6 +147,30 @@ impl<'a> ItemCheck<'a> {
         })
     }
 
+    /// The sweep runs at the experiment's operating point only: a kind that analyses its cases
+    /// with the experiment's operating or simulation parameters refuses a grid that varies them.
+    pub fn one_operating_point(&self, sweep: usize, name: &str) -> Result<(), InputError> {
+        let s = &self.exp.sweeps[sweep];
+        let varied: Vec<&str> = s
+            .axes
+            .iter()
+            .map(|a| a.parameter.as_str())
+            .filter(|p| !p.starts_with("crack."))
+            .collect();
+        if varied.is_empty() {
+            return Ok(());
+        }
+        Err(self.err(
+            name,
+            format!(
+                "this output analyses every case at the experiment's operating point, and sweep `{}` varies {}",
+                s.id,
+                varied.join(", ")
+            ),
+            Some("give it a sweep that varies only `crack.*`, or use indicator_trend / indicator_map".into()),
+        ))
+    }
+
     /// A case of a sweep.
     pub fn case(&self, sweep: usize, case: usize, name: &str) -> Result<usize, InputError> {
         let s = &self.exp.sweeps[sweep];

@@ -104,6 +104,9 @@ impl Kind for ConditionTrend {
 
     fn validate(raw: Raw, cx: &ItemCheck) -> Result<Self, InputError> {
         let sweeps = cx.sweeps(&raw.sweeps, "sweeps")?;
+        for (i, &s) in sweeps.iter().enumerate() {
+            cx.one_operating_point(s, &format!("sweeps[{i}]"))?;
+        }
         let indicators = match raw.indicators {
             None => ConditionIndicator::ALL.to_vec(),
             Some(list) if list.is_empty() => {

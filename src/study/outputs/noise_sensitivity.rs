@@ -70,6 +70,7 @@ impl Kind for NoiseSensitivity {
 
     fn validate(raw: Raw, cx: &ItemCheck) -> Result<Self, InputError> {
         let sweep = cx.sweep(&raw.sweep, "sweep")?;
+        cx.one_operating_point(sweep, "sweep")?;
         let seeds = cx.int(raw.seeds, "seeds", 2, 1000, "")?;
         Ok(Self {
             sweep,

@@ -147,7 +147,7 @@ impl Kind for Spectrum {
             bins.map(|k| units::to_um(spec.amplitude[k])).collect(),
         ));
         f.x_range = Some([units::to_khz(band[0]), units::to_khz(band[1])]);
-        let shaft = exp.operating.shaft_frequency;
+        let shaft = exp.operating_of(self.sweep, self.case).shaft_frequency;
         for p in &data.labelled {
             let h = p.harmonic(shaft);
             f.annotations.push(Annotation {

@@ -55,7 +55,7 @@ impl Kind for TimeSignal {
         let exp = d.exp;
         let sw = &exp.sweeps[self.sweep];
         let sc = &d.signals[self.sweep][self.case];
-        let fs = exp.simulation.sample_rate;
+        let fs = exp.simulation_of(self.sweep, self.case).sample_rate;
         let y = sc.signal(self.signal);
         let word = capitalise(self.signal.word());
         let mut f = figure(
