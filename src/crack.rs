@@ -129,8 +129,7 @@ impl CrackPath {
         let length = length.max(0.0); // −0 → +0
         let theta = params.angle;
         let (sin_t, cos_t) = theta.sin_cos();
-        let rt = tooth.fillet_top_radius;
-        let start = [rt * tooth.alpha2.sin(), rt * tooth.alpha2.cos()];
+        let start = tooth.crack_start();
         let q_v = start[0] / cos_t;
         let geometric_length = 2.0 * q_v;
         let q = length.min(geometric_length);
@@ -428,7 +427,7 @@ mod tests {
     }
 
     #[test]
-    fn crack_tips_match_spec_3_1() {
+    fn crack_tips_match_model_3_1() {
         let p = path(25.0, CrackOrientation::Downward);
         assert!((p.tip[0] - 0.885e-3).abs() < 0.0005e-3, "{:?}", p.tip);
         assert!((p.tip[1] - 22.502e-3).abs() < 0.0005e-3, "{:?}", p.tip);

@@ -1,23 +1,27 @@
-//! The analysis stage of one experiment: mesh stiffness of every case, the simulated signals,
-//! noise, residuals, indicators and spectra, and the contact analyses. Outputs and claims only
-//! read from here.
+//! The analysis stage of one experiment: mesh stiffness, the simulated signals, noise,
+//! residuals, indicators and spectra, and the contact analyses. Cases are streamed: each is
+//! reduced to a [`CaseSummary`] as soon as it is simulated, and only the cases a figure draws
+//! keep their signals ([`Needs::kept`]), so that memory does not grow with the number of cases
+//! beyond the summaries. Outputs and claims only read from here.
 
 use super::error::StudyError;
 use super::metric::{Metric, MetricSource, ScalarMetric, SignalKind};
 use super::needs::Needs;
 use crate::contact::{self, ContactAnalysis, Fig5Cases, Fig5Study};
-use crate::dynamics::{self, Response};
-use crate::experiment::Experiment;
+use crate::dynamics;
+use crate::experiment::{Case, Experiment};
+use crate::params::CrackState;
 use crate::signal::indicators::{self, Indicators};
 use crate::signal::noise::{self, NoisyCase};
-use crate::signal::spectrum::{
-    FftBuffers, MinProminence, SpectralPeak, Spectrum, SpectrumAnalyzer,
-};
+use crate::signal::spectrum::{FftBuffers, MinProminence, Spectrum, SpectrumAnalyzer};
 use crate::stiffness::{MeshStiffness, PairTableCache, StiffnessModel};
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::f64::consts::PI;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, OnceLock};
+use std::time::Duration;
 
 /// Angular samples per revolution used for K_T statistics and stiffness figures (0.01°).
 pub const KT_SAMPLES: usize = 36_000;
@@ -64,24 +68,55 @@ impl StiffnessCase {
     }
 }
 
-/// Everything derived from one case's signal.
-#[derive(Debug, Clone)]
-pub struct SignalCase {
-    /// The clean analysed signal y1 − mean(y1) (m).
-    pub clean: Arc<Vec<f64>>,
+/// What the outputs and claims read of one signal (original or residual) of a case.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SignalSummary {
+    /// Table 5 indicators; None when undefined (e.g. a noiseless healthy residual is zero).
+    pub indicators: Option<Indicators>,
+    /// (amplitude, frequency) of the spectrum's largest bin in the analysis band; None when no
+    /// output or claim asks for spectra, or the band has no bins.
+    pub band_peak: Option<(f64, f64)>,
+    /// Shaft-order peaks counted in each band of [`Needs::peak_bands`], in that order.
+    pub peak_counts: Vec<usize>,
+}
+
+/// One case reduced to what the outputs and claims read: the simulation's scalars, the clean
+/// signal's level and, per signal, indicators and spectral peaks. Plain data (it is what shards
+/// and the cache store).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CaseSummary {
+    /// Smallest and largest mesh force of the kept record (N).
+    pub mesh_force_min: f64,
+    pub mesh_force_max: f64,
+    /// F_m < 0 somewhere (docs/model.md P13).
+    pub contact_loss: bool,
     /// RMS of the clean signal (m).
     pub clean_rms: f64,
     /// Half the peak-to-peak range of the clean signal (m).
     pub clean_half_range: f64,
-    /// Index into `StudyData::responses` of the simulation this case used.
-    pub response: usize,
+    pub original: SignalSummary,
+    pub residual: SignalSummary,
+}
+
+impl CaseSummary {
+    pub fn signal(&self, s: SignalKind) -> &SignalSummary {
+        match s {
+            SignalKind::Original => &self.original,
+            SignalKind::Residual => &self.residual,
+        }
+    }
+}
+
+/// The full signals of a case a figure draws ([`Needs::kept`]).
+#[derive(Debug, Clone)]
+pub struct SignalCase {
+    /// The clean analysed signal y1 − mean(y1) (m).
+    pub clean: Arc<Vec<f64>>,
     /// The noisy original and the paper's residual, with the seed and streams used.
     pub noisy: NoisyCase,
-    /// Table 5 indicators; None when undefined (e.g. a noiseless healthy residual is zero).
-    pub original: Option<Indicators>,
-    pub residual: Option<Indicators>,
-    pub spectrum_original: Spectrum,
-    pub spectrum_residual: Spectrum,
+    /// Spectra of both signals, where the output asks for them.
+    pub spectrum_original: Option<Spectrum>,
+    pub spectrum_residual: Option<Spectrum>,
 }
 
 impl SignalCase {
@@ -92,18 +127,12 @@ impl SignalCase {
         }
     }
 
-    pub fn indicators(&self, s: SignalKind) -> Option<&Indicators> {
+    pub fn spectrum(&self, s: SignalKind) -> Result<&Spectrum, StudyError> {
         match s {
-            SignalKind::Original => self.original.as_ref(),
-            SignalKind::Residual => self.residual.as_ref(),
+            SignalKind::Original => self.spectrum_original.as_ref(),
+            SignalKind::Residual => self.spectrum_residual.as_ref(),
         }
-    }
-
-    pub fn spectrum(&self, s: SignalKind) -> &Spectrum {
-        match s {
-            SignalKind::Original => &self.spectrum_original,
-            SignalKind::Residual => &self.spectrum_residual,
-        }
+        .ok_or_else(|| StudyError::Internal("spectrum of a case not kept".into()))
     }
 }
 
@@ -122,26 +151,99 @@ pub fn case_indicators(x: &[f64], healthy: &[f64], is_reference: bool) -> Option
     }
 }
 
-/// One simulation's response (records emptied) and its clean signal.
-type Simulated = (Response, Arc<Vec<f64>>);
+/// Which distinct crack states a run computes: state `i` belongs to shard `i mod count`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    pub index: usize,
+    pub count: usize,
+}
+
+impl Shard {
+    /// The whole experiment.
+    pub const ALL: Shard = Shard { index: 0, count: 1 };
+
+    pub fn owns(&self, state: usize) -> bool {
+        state % self.count == self.index
+    }
+}
+
+/// CPU time (the working threads' own, summed) of the simulations and of the signal stage: on
+/// a shared machine the wall time of a stage counts the time other processes take.
+#[derive(Debug, Default)]
+pub struct StageCpu {
+    dynamics: AtomicU64,
+    signals: AtomicU64,
+}
+
+/// The calling thread's CPU time (ns).
+fn thread_cpu_ns() -> u64 {
+    let t = rustix::time::clock_gettime(rustix::time::ClockId::ThreadCPUTime);
+    (t.tv_sec as u64).saturating_mul(1_000_000_000) + t.tv_nsec as u64
+}
+
+impl StageCpu {
+    fn add(counter: &AtomicU64, since: u64) {
+        counter.fetch_add(thread_cpu_ns().saturating_sub(since), Ordering::Relaxed);
+    }
+    pub fn dynamics(&self) -> Duration {
+        Duration::from_nanos(self.dynamics.load(Ordering::Relaxed))
+    }
+    pub fn signals(&self) -> Duration {
+        Duration::from_nanos(self.signals.load(Ordering::Relaxed))
+    }
+}
+
+/// One simulated crack state: its response's scalars and its clean signal.
+struct Simulated {
+    mesh_force_min: f64,
+    mesh_force_max: f64,
+    contact_loss: bool,
+    clean: Arc<Vec<f64>>,
+}
+
+/// The noise reference of a sweep's healthy case (case 0, or in a parameter grid the healthy
+/// case of one operating point): its clean signal with σ of n₂, and the RMS of its own noisy
+/// signals (the indicators of every case it references are taken against them).
+struct SweepRef<'c> {
+    healthy: noise::HealthySignal<'c>,
+    rms_original: Option<f64>,
+    rms_residual: Option<f64>,
+}
+
+/// Per-thread working memory of the signal stage.
+#[derive(Default)]
+struct Buffers {
+    original: Vec<f64>,
+    residual: Vec<f64>,
+    fft: FftBuffers,
+    amplitude: Vec<f64>,
+}
+
+/// What the analysis of one case produced.
+struct CaseOut {
+    sweep: usize,
+    case: usize,
+    summary: CaseSummary,
+    kept: Option<SignalCase>,
+}
 
 /// All computed data of one experiment.
 pub struct StudyData<'a> {
     pub exp: &'a Experiment,
     pub model: Option<StiffnessModel>,
-    /// `stiffness[sweep][case]`.
+    /// `stiffness[sweep][case]`: kept for experiments without dynamics and for those whose
+    /// outputs read K_T ([`Needs::stiffness_cases`]); empty otherwise.
     pub stiffness: Vec<Vec<StiffnessCase>>,
-    /// One simulation per distinct crack state.
-    /// The responses' scalars; their y1 and F_m records are emptied once the clean signal of
-    /// each is taken (no output reads them), so that a sweep does not hold them all.
-    pub responses: Vec<Response>,
-    /// `clean[i]`: y1 − mean(y1) of `responses[i]` (m).
-    clean: Vec<Arc<Vec<f64>>>,
-    /// `case_response[sweep][case]`: index into `responses`.
-    pub case_response: Vec<Vec<usize>>,
-    /// `signals[sweep][case]`, empty when the experiment needs no dynamics.
-    pub signals: Vec<Vec<SignalCase>>,
-    pub analyzer: Option<SpectrumAnalyzer>,
+    /// `summaries[sweep][case]`, empty when the experiment needs no dynamics; None for a case
+    /// another shard computes.
+    pub summaries: Vec<Vec<Option<CaseSummary>>>,
+    /// The full signals of the cases a figure draws.
+    pub kept: HashMap<(usize, usize), SignalCase>,
+    /// Bands of the peak counts in each [`SignalSummary`].
+    pub peak_bands: Vec<[f64; 2]>,
+    /// Simulations run (distinct crack states simulated, healthy references included).
+    pub simulations: usize,
+    pub cpu: StageCpu,
     /// Contact analyses by steps per revolution, in the order asked (paper Fig. 4).
     pub contacts: Vec<(u32, ContactAnalysis)>,
     /// Fig. 5 studies, in the order asked.
@@ -156,11 +258,11 @@ impl<'a> StudyData<'a> {
             exp,
             model: None,
             stiffness: Vec::new(),
-            responses: Vec::new(),
-            clean: Vec::new(),
-            case_response: Vec::new(),
-            signals: Vec::new(),
-            analyzer: None,
+            summaries: Vec::new(),
+            kept: HashMap::new(),
+            peak_bands: needs.peak_bands.clone(),
+            simulations: 0,
+            cpu: StageCpu::default(),
             contacts: Vec::new(),
             ratio_studies: Vec::new(),
         };
@@ -181,227 +283,258 @@ impl<'a> StudyData<'a> {
             return Ok(data);
         }
         let model = StiffnessModel::new(&exp.pair, &exp.crack_path, &exp.model)?;
-        let mut cache = PairTableCache::new();
-        let points = exp.simulation.stiffness_grid_points;
-        // each distinct crack state once (pair tables shared through the cache)
-        let states = DistinctStates::of(exp);
-        let cases: Vec<StiffnessCase> = states
-            .first
-            .iter()
-            .map(|&(sw, c)| {
-                let cracks = &exp.sweeps[sw].cases[c].cracks;
-                Ok(StiffnessCase::new(Arc::new(
-                    model.mesh_stiffness(cracks, points, &mut cache)?,
-                )))
-            })
-            .collect::<Result<_, StudyError>>()?;
-        data.stiffness = states
-            .index
-            .iter()
-            .map(|row| row.iter().map(|&i| cases[i].clone()).collect())
-            .collect();
+        if needs.stiffness_cases || !needs.dynamics {
+            let mut cache = PairTableCache::new();
+            let points = exp.simulation.stiffness_grid_points;
+            // each distinct crack state once (pair tables shared through the cache)
+            let states = DistinctStates::of(exp);
+            let cases: Vec<StiffnessCase> = states
+                .first
+                .iter()
+                .map(|&(sw, c)| {
+                    let cracks = &exp.sweeps[sw].cases[c].cracks;
+                    Ok(StiffnessCase::new(Arc::new(
+                        model.mesh_stiffness(cracks, points, &mut cache)?,
+                    )))
+                })
+                .collect::<Result<_, StudyError>>()?;
+            data.stiffness = states
+                .index
+                .iter()
+                .map(|row| row.iter().map(|&i| cases[i].clone()).collect())
+                .collect();
+        }
         data.model = Some(model);
         Ok(data)
     }
 
-    /// Simulates every distinct crack state, [`dynamics::LANES`] states at a time in SIMD lanes
-    /// ([`dynamics::simulate_batch`]) and the batches in parallel; `tick` is called after each
+    /// Simulates, analyses and reduces every case the shard owns, streaming: the distinct crack
+    /// states are simulated [`dynamics::LANES`] at a time in SIMD lanes
+    /// ([`dynamics::simulate_batch`]), the batches in parallel, and each case is reduced to its
+    /// [`CaseSummary`] as soon as its state is simulated; only the cases of [`Needs::kept`] keep
+    /// their signals. The healthy case of every sweep (of every operating point of a grid) is
+    /// simulated first (by every shard): its signal is the noise reference of the residuals. `tick` is called after each
     /// simulation.
-    pub fn simulate(&mut self, tick: &(dyn Fn() + Sync)) -> Result<(), StudyError> {
+    pub fn run_cases(
+        &mut self,
+        needs: &Needs,
+        shard: Shard,
+        tick: &(dyn Fn() + Sync),
+    ) -> Result<(), StudyError> {
         let exp = self.exp;
-        let DistinctStates {
-            first: order,
-            index: case_response,
-        } = DistinctStates::simulations(exp);
-        let batches: Vec<Vec<Result<Simulated, StudyError>>> = order
-            .par_chunks(dynamics::LANES)
-            .map(|chunk| {
-                let cases: Vec<dynamics::Case<'_>> = chunk
-                    .iter()
-                    .map(|&(s, c)| dynamics::Case {
-                        pair: &exp.pair,
-                        op: exp.operating_of(s, c),
-                        sim: exp.simulation_of(s, c),
-                        opts: &exp.model,
-                        stiffness: &self.stiffness[s][c].mesh,
-                    })
-                    .collect();
-                let out = dynamics::simulate_batch(&cases);
-                chunk.iter().for_each(|_| tick());
-                out.into_iter()
-                    .zip(chunk)
-                    .map(|(r, &(s, c))| {
-                        let mut r = r.map_err(|e| StudyError::Dynamics {
-                            case: exp.sweeps[s].cases[c].label.clone(),
-                            source: e,
-                        })?;
-                        let clean = Arc::new(noise::remove_mean(&r.y1));
-                        r.y1 = Vec::new();
-                        r.mesh_force = Vec::new();
-                        Ok((r, clean))
-                    })
-                    .collect()
+        let states = DistinctStates::simulations(exp);
+        let users = states.users();
+        // pair tables of the healthy teeth shared by every batch
+        let mut base_cache = PairTableCache::new();
+        if self.stiffness.is_empty() {
+            let model = self.model()?;
+            let points = exp.simulation.stiffness_grid_points;
+            let z = exp.pair.pinion.teeth;
+            model.mesh_stiffness(
+                &crate::params::CrackState::healthy(z),
+                points,
+                &mut base_cache,
+            )?;
+        }
+        // the healthy references (case 0 of every sweep; in a parameter grid, the healthy case
+        // of every operating point), then every reference case
+        let reference = |s: usize, c: usize| exp.sweeps[s].cases[c].reference;
+        let ref_cases: Vec<(usize, usize)> = (0..exp.sweeps.len())
+            .flat_map(|s| {
+                (0..exp.sweeps[s].cases.len())
+                    .filter(move |&c| reference(s, c) == c)
+                    .map(move |c| (s, c))
             })
             .collect();
-        let (responses, clean): (Vec<Response>, Vec<Arc<Vec<f64>>>) = batches
-            .into_iter()
-            .flatten()
-            .collect::<Result<Vec<_>, _>>()?
-            .into_iter()
-            .unzip();
-        self.responses = responses;
-        self.clean = clean;
-        self.case_response = case_response;
-        Ok(())
-    }
-
-    /// Adds noise to every case and computes its residual, indicators and spectra (one FFT plan
-    /// per record length and sample rate). Each case's residual and indicators are taken
-    /// against its healthy reference (case 0 outside parameter grids), at its own SNR and seed.
-    pub fn analyse(&mut self) -> Result<(), StudyError> {
-        let exp = self.exp;
-        let case_response = &self.case_response;
-        let clean = &self.clean;
-        let signal_err = |e: &dyn std::fmt::Display| StudyError::Signal(e.to_string());
-        // one analyzer per (record length, sample rate); the experiment's first, as before
+        let mut healthy_states: Vec<usize> =
+            ref_cases.iter().map(|&(s, c)| states.index[s][c]).collect();
+        healthy_states.sort_unstable();
+        healthy_states.dedup();
+        let simulated = self.simulate_states(&healthy_states, &states, &base_cache, tick)?;
+        // one FFT plan per record length and sample rate (the experiment's first)
         let mut analyzers: Vec<SpectrumAnalyzer> = Vec::new();
-        let first_len = clean.first().map(|c| c.len()).unwrap_or(0);
-        let mut wanted = vec![(first_len, exp.simulation.sample_rate)];
-        for (s, row) in case_response.iter().enumerate() {
-            for (c, &ri) in row.iter().enumerate() {
-                wanted.push((clean[ri].len(), exp.simulation_of(s, c).sample_rate));
+        let n = simulated.first().map_or(0, |s| s.clean.len());
+        let mut plans = vec![(n, exp.simulation.sample_rate)];
+        for (s, sw) in exp.sweeps.iter().enumerate() {
+            for c in (0..sw.cases.len()).filter(|&c| sw.cases[c].params.is_some()) {
+                let sim = exp.simulation_of(s, c);
+                let per_rev = (sim.sample_rate / exp.operating_of(s, c).shaft_frequency).round();
+                let kept = per_rev as usize * sim.kept_revolutions as usize;
+                plans.push((kept, sim.sample_rate));
             }
         }
-        for (n, fs) in wanted {
+        for (n, fs) in plans {
             if !analyzers
                 .iter()
                 .any(|a| a.len() == n && a.fs().to_bits() == fs.to_bits())
             {
-                analyzers.push(SpectrumAnalyzer::new(n, fs).map_err(|e| signal_err(&e))?);
+                analyzers.push(
+                    SpectrumAnalyzer::new(n, fs).map_err(|e| StudyError::Signal(e.to_string()))?,
+                );
             }
         }
-        let analyzer_of = |n: usize, fs: f64| {
-            analyzers
-                .iter()
-                .find(|a| a.len() == n && a.fs().to_bits() == fs.to_bits())
-                .ok_or_else(|| StudyError::Internal(format!("no FFT plan for {n} samples")))
+        let cx = CaseCx {
+            exp,
+            needs,
+            analyzers: &analyzers,
+            peak_bands: &self.peak_bands,
+            cpu: &self.cpu,
         };
-        // `snr_db: .inf` means no noise (docs/experiments.md): at the largest finite SNR,
-        // 10^(SNR/10) overflows, σ = 0 and the noise step adds exactly zero
-        let snr_of = |s: usize, c: usize| match exp.simulation_of(s, c).snr_db {
-            f64::INFINITY => f64::MAX,
-            snr => snr,
-        };
-        let mut signals = Vec::new();
-        for (s, row) in case_response.iter().enumerate() {
-            let sweep = &exp.sweeps[s];
-            // σ of n₂ once per (healthy reference, SNR); outside grids, once per sweep
-            let mut healthy: Vec<(usize, u64, noise::HealthySignal<'_>)> = Vec::new();
-            for c in 0..row.len() {
-                let (r, snr) = (sweep.cases[c].reference, snr_of(s, c));
-                if !healthy
-                    .iter()
-                    .any(|(hr, hs, _)| *hr == r && *hs == snr.to_bits())
-                {
-                    let h = noise::HealthySignal::new(&clean[row[r]], snr)
-                        .map_err(|e| signal_err(&e))?;
-                    healthy.push((r, snr.to_bits(), h));
-                }
+        let mut refs: HashMap<(usize, usize), SweepRef<'_>> = HashMap::new();
+        let mut outs = Vec::new();
+        let mut bufs = Buffers::default();
+        for &(s, c) in &ref_cases {
+            let state = states.index[s][c];
+            let k = healthy_states.binary_search(&state).unwrap_or(0);
+            let healthy = noise::HealthySignal::new(&simulated[k].clean, cx.snr(s, c))
+                .map_err(|e| StudyError::Signal(e.to_string()))?;
+            let (out, rms) = cx.case(s, c, &simulated[k], &healthy, None, &mut bufs)?;
+            refs.insert(
+                (s, c),
+                SweepRef {
+                    healthy,
+                    rms_original: rms[0],
+                    rms_residual: rms[1],
+                },
+            );
+            if shard.owns(state) {
+                outs.push(out);
             }
-            let one = |c: usize| -> Result<SignalCase, StudyError> {
-                let ri = row[c];
-                let x = &clean[ri];
-                let (r, snr) = (sweep.cases[c].reference, snr_of(s, c));
-                let h = healthy
-                    .iter()
-                    .find(|(hr, hs, _)| *hr == r && *hs == snr.to_bits())
-                    .map(|(_, _, h)| h)
-                    .ok_or_else(|| StudyError::Internal("no healthy reference".into()))?;
-                let sim = exp.simulation_of(s, c);
-                let analyzer = analyzer_of(x.len(), sim.sample_rate)?;
-                let (mut original, mut residual) = (Vec::new(), Vec::new());
-                let info = noise::noisy_case_into(
-                    x,
-                    h,
-                    snr,
-                    sim.seed,
-                    noise_case_key(s, c),
-                    &mut original,
-                    &mut residual,
-                )
-                .map_err(|e| signal_err(&e))?;
-                let mut fft = FftBuffers::default();
-                let mut spec = |v: &[f64]| -> Result<Spectrum, StudyError> {
-                    let mut amplitude = Vec::new();
-                    analyzer
-                        .amplitude_into(v, &mut fft, &mut amplitude)
-                        .map_err(|e| signal_err(&e))?;
-                    Ok(Spectrum {
-                        n: analyzer.len(),
-                        fs: analyzer.fs(),
-                        amplitude,
-                    })
-                };
-                let (lo, hi) = x
-                    .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-                        (a.min(v), b.max(v))
-                    });
-                Ok(SignalCase {
-                    clean_rms: (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt(),
-                    clean_half_range: 0.5 * (hi - lo),
-                    clean: x.clone(),
-                    response: ri,
-                    original: None,
-                    residual: None,
-                    spectrum_original: spec(&original)?,
-                    spectrum_residual: spec(&residual)?,
-                    noisy: NoisyCase {
-                        original,
-                        residual,
-                        seed: info.seed,
-                        stream_case: info.stream_case,
-                        stream_healthy: info.stream_healthy,
-                        sigma_case: info.sigma_case,
-                        sigma_healthy: info.sigma_healthy,
-                    },
-                })
-            };
-            let mut cases: Vec<SignalCase> = (0..row.len())
-                .into_par_iter()
-                .map(one)
-                .collect::<Result<_, StudyError>>()?;
-            // case_indicators' reference: the RMS of the healthy case's noisy signals (None:
-            // undefined); a healthy reference takes its own RMS
-            let rms: Vec<(Option<f64>, Option<f64>)> = cases
-                .iter()
-                .enumerate()
-                .map(|(c, sc)| match sweep.cases[c].reference == c {
-                    true => (
-                        indicators::rms(&sc.noisy.original).ok(),
-                        indicators::rms(&sc.noisy.residual).ok(),
-                    ),
-                    false => (None, None),
-                })
-                .collect();
-            let against = |x: &[f64], rms_h: Option<f64>| {
-                rms_h.and_then(|r| indicators::indicators(x, r).ok())
-            };
-            cases.par_iter_mut().enumerate().for_each(|(c, case)| {
-                let r = sweep.cases[c].reference;
-                if r == c {
-                    case.original = indicators::reference_indicators(&case.noisy.original).ok();
-                    case.residual = indicators::reference_indicators(&case.noisy.residual).ok();
-                } else {
-                    case.original = against(&case.noisy.original, rms[r].0);
-                    case.residual = against(&case.noisy.residual, rms[r].1);
-                }
-            });
-            signals.push(cases);
         }
-        self.signals = signals;
-        self.analyzer = analyzers.into_iter().next();
+        let ref_of = |s: usize, c: usize| {
+            refs.get(&(s, reference(s, c)))
+                .ok_or_else(|| StudyError::Internal(format!("no reference for case {c}")))
+        };
+        // the other cases of the healthy states
+        for (k, &state) in healthy_states.iter().enumerate() {
+            if !shard.owns(state) {
+                continue;
+            }
+            let more: Vec<CaseOut> = users[state]
+                .par_iter()
+                .filter(|&&(s, c)| reference(s, c) != c)
+                .map_init(Buffers::default, |b, &(s, c)| {
+                    let r = ref_of(s, c)?;
+                    cx.case(s, c, &simulated[k], &r.healthy, Some(r), b)
+                        .map(|o| o.0)
+                })
+                .collect::<Result<_, _>>()?;
+            outs.extend(more);
+        }
+        // every other state, streamed in batches
+        let rest: Vec<usize> = (0..states.first.len())
+            .filter(|i| shard.owns(*i) && healthy_states.binary_search(i).is_err())
+            .collect();
+        let batches: Vec<Vec<CaseOut>> = rest
+            .par_chunks(dynamics::LANES)
+            .map_init(
+                Buffers::default,
+                |b, chunk| -> Result<Vec<CaseOut>, StudyError> {
+                    let sims = self.simulate_states(chunk, &states, &base_cache, tick)?;
+                    let mut out = Vec::new();
+                    for (&state, sim) in chunk.iter().zip(&sims) {
+                        for &(s, c) in &users[state] {
+                            let r = ref_of(s, c)?;
+                            out.push(cx.case(s, c, sim, &r.healthy, Some(r), b)?.0);
+                        }
+                    }
+                    Ok(out)
+                },
+            )
+            .collect::<Result<_, _>>()?;
+        self.simulations += healthy_states.len() + rest.len();
+        let mut summaries: Vec<Vec<Option<CaseSummary>>> = exp
+            .sweeps
+            .iter()
+            .map(|sw| vec![None; sw.cases.len()])
+            .collect();
+        for o in outs.into_iter().chain(batches.into_iter().flatten()) {
+            summaries[o.sweep][o.case] = Some(o.summary);
+            if let Some(k) = o.kept {
+                self.kept.insert((o.sweep, o.case), k);
+            }
+        }
+        self.summaries = summaries;
         Ok(())
+    }
+
+    /// Simulates the given distinct states (one batch of SIMD lanes per [`dynamics::LANES`]
+    /// states), their stiffness from the kept cases or tabulated here and dropped after.
+    fn simulate_states(
+        &self,
+        chunk: &[usize],
+        states: &DistinctStates,
+        base_cache: &PairTableCache,
+        tick: &(dyn Fn() + Sync),
+    ) -> Result<Vec<Simulated>, StudyError> {
+        let exp = self.exp;
+        if chunk.len() > dynamics::LANES {
+            return chunk
+                .par_chunks(dynamics::LANES)
+                .map(|c| self.simulate_states(c, states, base_cache, tick))
+                .collect::<Result<Vec<_>, _>>()
+                .map(|v| v.into_iter().flatten().collect());
+        }
+        let start = thread_cpu_ns();
+        let meshes: Vec<Arc<MeshStiffness>> = if self.stiffness.is_empty() {
+            let model = self.model()?;
+            let mut cache = base_cache.clone();
+            chunk
+                .iter()
+                .map(|&i| {
+                    let (s, c) = states.first[i];
+                    let cracks = &exp.sweeps[s].cases[c].cracks;
+                    Ok(Arc::new(model.mesh_stiffness(
+                        cracks,
+                        exp.simulation.stiffness_grid_points,
+                        &mut cache,
+                    )?))
+                })
+                .collect::<Result<_, StudyError>>()?
+        } else {
+            chunk
+                .iter()
+                .map(|&i| {
+                    let (s, c) = states.first[i];
+                    self.stiffness[s][c].mesh.clone()
+                })
+                .collect()
+        };
+        let cases: Vec<dynamics::Case<'_>> = meshes
+            .iter()
+            .zip(chunk)
+            .map(|(m, &i)| {
+                let (s, c) = states.first[i];
+                dynamics::Case {
+                    pair: &exp.pair,
+                    op: exp.operating_of(s, c),
+                    sim: exp.simulation_of(s, c),
+                    opts: &exp.model,
+                    stiffness: m,
+                }
+            })
+            .collect();
+        let out = dynamics::simulate_batch(&cases);
+        chunk.iter().for_each(|_| tick());
+        let sims = out
+            .into_iter()
+            .zip(chunk)
+            .map(|(r, &i)| {
+                let (s, c) = states.first[i];
+                let r = r.map_err(|e| StudyError::Dynamics {
+                    case: exp.sweeps[s].cases[c].label.clone(),
+                    source: e,
+                })?;
+                Ok(Simulated {
+                    mesh_force_min: r.mesh_force_min,
+                    mesh_force_max: r.mesh_force_max,
+                    contact_loss: r.contact_loss,
+                    clean: Arc::new(noise::remove_mean(&r.y1)),
+                })
+            })
+            .collect();
+        StageCpu::add(&self.cpu.dynamics, start);
+        sims
     }
 
     /// The stiffness model (when the experiment needs stiffness).
@@ -409,6 +542,20 @@ impl<'a> StudyData<'a> {
         self.model
             .as_ref()
             .ok_or_else(|| StudyError::Internal("stiffness model not built".into()))
+    }
+
+    /// The summary of a case (None when it was not computed).
+    pub fn summary(&self, sweep: usize, case: usize) -> Option<&CaseSummary> {
+        self.summaries.get(sweep)?.get(case)?.as_ref()
+    }
+
+    /// The full signals of a case an output declared in its needs ([`Needs::keep_case`]).
+    pub fn kept(&self, sweep: usize, case: usize) -> Result<&SignalCase, StudyError> {
+        self.kept.get(&(sweep, case)).ok_or_else(|| {
+            StudyError::Internal(format!(
+                "the signals of case {case} of sweep {sweep} were not kept"
+            ))
+        })
     }
 
     /// The contact analysis at `steps` per revolution.
@@ -431,31 +578,161 @@ impl<'a> StudyData<'a> {
 
     /// The spectrum peak (amplitude, frequency) of a case in the analysis band.
     pub fn spectral_peak(&self, sweep: usize, case: usize, s: SignalKind) -> Option<(f64, f64)> {
-        let band = self.exp.analysis.spectrum_band;
-        let p = self
-            .signals
-            .get(sweep)?
-            .get(case)?
-            .spectrum(s)
-            .band_peak(band[0], band[1])?;
-        Some((p.amplitude, p.frequency))
+        self.summary(sweep, case)?.signal(s).band_peak
+    }
+}
+
+/// The inputs of the per-case signal stage.
+struct CaseCx<'x> {
+    exp: &'x Experiment,
+    needs: &'x Needs,
+    /// One FFT plan per record length and sample rate.
+    analyzers: &'x [SpectrumAnalyzer],
+    peak_bands: &'x [[f64; 2]],
+    cpu: &'x StageCpu,
+}
+
+impl CaseCx<'_> {
+    /// The SNR of the noise step: `snr_db: .inf` means no noise (docs/experiments.md): at the
+    /// largest finite SNR, 10^(SNR/10) overflows, σ = 0 and the noise step adds exactly zero.
+    fn snr(&self, s: usize, c: usize) -> f64 {
+        match self.exp.simulation_of(s, c).snr_db {
+            f64::INFINITY => f64::MAX,
+            snr => snr,
+        }
     }
 
-    /// The peaks of the shaft-order spectrum in `band` (Hz) under the experiment's prominence
-    /// rule (docs/model.md §5.2).
-    pub fn band_peaks(
+    /// Noise, residual, indicators and (where asked) spectra of case `c` of sweep `s`, reduced
+    /// to its summary (docs/model.md §4.8, §5). `against` is None for the sweep's reference
+    /// case 0, whose indicators use its own RMS; the RMS of its noisy original and residual is
+    /// returned.
+    fn case(
         &self,
-        sweep: usize,
-        case: usize,
-        s: SignalKind,
-        band: [f64; 2],
-    ) -> Option<Vec<SpectralPeak>> {
-        let spec = self.signals.get(sweep)?.get(case)?.spectrum(s);
-        Some(spec.harmonic_peaks(
-            self.exp.operating_of(sweep, case).shaft_frequency,
-            band[0],
-            band[1],
-            MinProminence::RelativeToBandMax(self.exp.analysis.peak_prominence_ratio),
+        s: usize,
+        c: usize,
+        sim: &Simulated,
+        healthy: &noise::HealthySignal<'_>,
+        against: Option<&SweepRef<'_>>,
+        b: &mut Buffers,
+    ) -> Result<(CaseOut, [Option<f64>; 2]), StudyError> {
+        let start = thread_cpu_ns();
+        let exp = self.exp;
+        let signal_err = |e: &dyn std::fmt::Display| StudyError::Signal(e.to_string());
+        let x = &sim.clean;
+        let fs = exp.simulation_of(s, c).sample_rate;
+        let analyzer = self
+            .analyzers
+            .iter()
+            .find(|a| a.len() == x.len() && a.fs().to_bits() == fs.to_bits())
+            .ok_or_else(|| StudyError::Internal(format!("no FFT plan for {} samples", x.len())))?;
+        let info = noise::noisy_case_into(
+            x,
+            healthy,
+            self.snr(s, c),
+            exp.simulation_of(s, c).seed,
+            noise_case_key(s, c),
+            &mut b.original,
+            &mut b.residual,
+        )
+        .map_err(|e| signal_err(&e))?;
+        let (ind_o, ind_r, rms) = match against {
+            None => (
+                indicators::reference_indicators(&b.original).ok(),
+                indicators::reference_indicators(&b.residual).ok(),
+                [
+                    indicators::rms(&b.original).ok(),
+                    indicators::rms(&b.residual).ok(),
+                ],
+            ),
+            Some(r) => {
+                let ind = |x: &[f64], rms_h: Option<f64>| {
+                    rms_h.and_then(|h| indicators::indicators(x, h).ok())
+                };
+                (
+                    ind(&b.original, r.rms_original),
+                    ind(&b.residual, r.rms_residual),
+                    [None, None],
+                )
+            }
+        };
+        let keep = self.needs.keeps(s, c);
+        let with_spectra = self.needs.spectra || keep == Some(true);
+        let band = exp.analysis.spectrum_band;
+        let shaft = exp.operating_of(s, c).shaft_frequency;
+        let prominence = MinProminence::RelativeToBandMax(exp.analysis.peak_prominence_ratio);
+        let mut spectrum = |v: &[f64],
+                            ind: Option<Indicators>|
+         -> Result<(SignalSummary, Option<Spectrum>), StudyError> {
+            let mut summary = SignalSummary {
+                indicators: ind,
+                band_peak: None,
+                peak_counts: Vec::new(),
+            };
+            if !with_spectra {
+                return Ok((summary, None));
+            }
+            analyzer
+                .amplitude_into(v, &mut b.fft, &mut b.amplitude)
+                .map_err(|e| signal_err(&e))?;
+            let spec = Spectrum {
+                n: analyzer.len(),
+                fs: analyzer.fs(),
+                amplitude: std::mem::take(&mut b.amplitude),
+            };
+            summary.band_peak = spec
+                .band_peak(band[0], band[1])
+                .map(|p| (p.amplitude, p.frequency));
+            summary.peak_counts = self
+                .peak_bands
+                .iter()
+                .map(|pb| spec.harmonic_peaks(shaft, pb[0], pb[1], prominence).len())
+                .collect();
+            if keep == Some(true) {
+                Ok((summary, Some(spec)))
+            } else {
+                b.amplitude = spec.amplitude;
+                Ok((summary, None))
+            }
+        };
+        let (original, spectrum_original) = spectrum(&b.original, ind_o)?;
+        let (residual, spectrum_residual) = spectrum(&b.residual, ind_r)?;
+        let (lo, hi) = x
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
+        let summary = CaseSummary {
+            mesh_force_min: sim.mesh_force_min,
+            mesh_force_max: sim.mesh_force_max,
+            contact_loss: sim.contact_loss,
+            clean_rms: (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt(),
+            clean_half_range: 0.5 * (hi - lo),
+            original,
+            residual,
+        };
+        let kept = keep.map(|_| SignalCase {
+            clean: x.clone(),
+            noisy: NoisyCase {
+                original: b.original.clone(),
+                residual: b.residual.clone(),
+                seed: info.seed,
+                stream_case: info.stream_case,
+                stream_healthy: info.stream_healthy,
+                sigma_case: info.sigma_case,
+                sigma_healthy: info.sigma_healthy,
+            },
+            spectrum_original,
+            spectrum_residual,
+        });
+        StageCpu::add(&self.cpu.signals, start);
+        Ok((
+            CaseOut {
+                sweep: s,
+                case: c,
+                summary,
+                kept,
+            },
+            rms,
         ))
     }
 }
@@ -471,6 +748,10 @@ pub fn largest_drop(healthy: &StiffnessCase, st: &StiffnessCase) -> f64 {
         .fold(0.0, f64::max)
 }
 
+fn crack_key(c: &CrackState) -> Vec<u64> {
+    c.lengths.iter().map(|q| q.to_bits()).collect()
+}
+
 /// The distinct crack states of an experiment (bit-exact), in first-seen order.
 pub struct DistinctStates {
     /// (sweep, case) of the first case with each distinct state.
@@ -482,16 +763,15 @@ pub struct DistinctStates {
 impl DistinctStates {
     /// The distinct crack states (what the mesh stiffness depends on).
     pub fn of(exp: &Experiment) -> Self {
-        Self::by(exp, |_, _, case| {
-            case.cracks.lengths.iter().map(|q| q.to_bits()).collect()
-        })
+        Self::by(exp, |_, _, case| crack_key(&case.cracks))
     }
 
-    /// The distinct simulations: crack state and the case's operating point (the operating
-    /// parameters and the simulation's sampling), bit-exact; the noise settings do not count.
+    /// The distinct simulations: the crack state and, for a grid case, its operating point
+    /// (operating parameters and sampling, bit-exact; the noise settings do not count). Outside
+    /// parameter grids the same states as [`Self::of`].
     pub fn simulations(exp: &Experiment) -> Self {
         Self::by(exp, |s, c, case| {
-            let mut key: Vec<u64> = case.cracks.lengths.iter().map(|q| q.to_bits()).collect();
+            let mut key = crack_key(&case.cracks);
             if case.params.is_some() {
                 let (o, m) = (exp.operating_of(s, c), exp.simulation_of(s, c));
                 key.extend(
@@ -514,10 +794,7 @@ impl DistinctStates {
         })
     }
 
-    fn by(
-        exp: &Experiment,
-        key: impl Fn(usize, usize, &crate::experiment::Case) -> Vec<u64>,
-    ) -> Self {
+    fn by(exp: &Experiment, key: impl Fn(usize, usize, &Case) -> Vec<u64>) -> Self {
         let mut seen: HashMap<Vec<u64>, usize> = HashMap::new();
         let mut first = Vec::new();
         let index = exp
@@ -541,20 +818,32 @@ impl DistinctStates {
             .collect();
         Self { first, index }
     }
+
+    /// `users()[i]`: every (sweep, case) with distinct state `i`, in sweep and case order.
+    pub fn users(&self) -> Vec<Vec<(usize, usize)>> {
+        let mut users = vec![Vec::new(); self.first.len()];
+        for (s, row) in self.index.iter().enumerate() {
+            for (c, &i) in row.iter().enumerate() {
+                users[i].push((s, c));
+            }
+        }
+        users
+    }
 }
 
 impl MetricSource for StudyData<'_> {
     fn value(&self, sweep: usize, case: usize, signal: SignalKind, metric: Metric) -> Option<f64> {
         match metric {
             Metric::Indicator(i) => {
-                let ind = self.signals.get(sweep)?.get(case)?.indicators(signal)?;
+                let ind = self
+                    .summary(sweep, case)?
+                    .signal(signal)
+                    .indicators
+                    .as_ref()?;
                 Some(i.get(ind))
             }
             Metric::SpectralPeak => self.spectral_peak(sweep, case, signal).map(|p| p.0),
-            Metric::MinMeshForce => {
-                let sc = self.signals.get(sweep)?.get(case)?;
-                Some(self.responses[sc.response].mesh_force_min)
-            }
+            Metric::MinMeshForce => Some(self.summary(sweep, case)?.mesh_force_min),
             Metric::KtMin => Some(self.stiffness.get(sweep)?.get(case)?.curve().min),
             Metric::KtMean => Some(self.stiffness.get(sweep)?.get(case)?.curve().mean),
             Metric::KtMax => Some(self.stiffness.get(sweep)?.get(case)?.curve().max),
@@ -592,7 +881,12 @@ impl MetricSource for StudyData<'_> {
         signal: SignalKind,
         band: [f64; 2],
     ) -> Option<usize> {
-        self.band_peaks(sweep, case, signal, band).map(|p| p.len())
+        let k = self.peak_bands.iter().position(|b| *b == band)?;
+        self.summary(sweep, case)?
+            .signal(signal)
+            .peak_counts
+            .get(k)
+            .copied()
     }
 
     /// The experiment's scalars: from the first contact analysis and Fig. 5 study asked for.

@@ -84,26 +84,41 @@ pub fn models(exp: &Experiment, mesh: &MeshGeometry, needs: &Needs) -> Result<()
     })?;
     cracks(exp, &model, needs)?;
     if needs.dynamics {
-        simulation_budget(exp)?;
+        simulation_budget(exp, needs)?;
         sampling(exp, mesh, &model)?;
     }
     Ok(())
 }
 
-/// The most kept samples over all simulations of one experiment (distinct crack states × kept
-/// record): about 50 bytes of signals, spectra and indicators per sample, so ≈ 0.5 GB
-/// (docs/experiments.md, "Limits").
+/// The most samples of the full signals one experiment holds (the cases its figures draw ×
+/// kept record): about 50 bytes of signals and spectra per sample, so ≈ 0.5 GB
+/// (docs/experiments.md, "Limits"). Every other case is reduced to its summary as soon as it
+/// is analysed.
 pub const MAX_SIMULATED_SAMPLES: f64 = 1e7;
 
-/// Every simulation's record is held until the analysis: their total is bounded.
-fn simulation_budget(exp: &Experiment) -> Result<(), InputError> {
-    let first = super::data::DistinctStates::simulations(exp).first;
-    let sims = first.len();
+/// The signals of the cases a figure draws are held until the figures are built: their total
+/// is bounded (each case's record at its own operating point).
+fn simulation_budget(exp: &Experiment, needs: &Needs) -> Result<(), InputError> {
+    let kept_cases: std::collections::HashSet<(usize, usize)> = needs
+        .kept
+        .iter()
+        .flat_map(|k| {
+            let all = 0..exp.sweeps.get(k.sweep).map_or(0, |s| s.cases.len());
+            let cases: Vec<usize> = match k.case {
+                Some(c) => vec![c],
+                None => all.collect(),
+            };
+            cases.into_iter().map(move |c| (k.sweep, c))
+        })
+        .collect();
+    let held = kept_cases.len();
     let kept_of = |s: &crate::params::SimulationParams, f: f64| {
         (s.sample_rate / f).round() * f64::from(s.kept_revolutions)
     };
-    let total: f64 = first
+    let kept = kept_of(&exp.simulation, exp.operating.shaft_frequency);
+    let total: f64 = kept_cases
         .iter()
+        .filter(|&&(sw, c)| exp.sweeps.get(sw).is_some_and(|s| c < s.cases.len()))
         .map(|&(sw, c)| {
             kept_of(
                 exp.simulation_of(sw, c),
@@ -111,15 +126,19 @@ fn simulation_budget(exp: &Experiment) -> Result<(), InputError> {
             )
         })
         .sum();
-    let kept = kept_of(&exp.simulation, exp.operating.shaft_frequency);
     if total > MAX_SIMULATED_SAMPLES {
         return Err(exp.error(
-            "sweeps",
+            "outputs",
             format!(
-                "experiment `{}`: {sims} distinct simulations of {} kept samples in all ({kept} per case at the experiment's operating point) are more than the {MAX_SIMULATED_SAMPLES:e} samples one experiment may simulate",
-                exp.id, total
+                "experiment `{}`: the figures draw the full signals of {held} cases × {} kept samples each, more than the {MAX_SIMULATED_SAMPLES:e} samples one experiment may hold",
+                exp.id,
+                if total == held as f64 * kept {
+                    kept.to_string()
+                } else {
+                    format!("{} on average", (total / held as f64).round())
+                }
             ),
-            Some("use fewer cases, fewer kept_revolutions or a lower sample_rate_hz, or split the study into several experiments".into()),
+            Some("draw fewer cases (time_signal, spectrum, condition_trend, noise_sensitivity), use fewer kept_revolutions or a lower sample_rate_hz, or split the study into several experiments".into()),
         ));
     }
     Ok(())
