@@ -20,5 +20,5 @@ sweeps:
 
 outputs:
   - {kind: indicator_map, id: residual-ku-map, sweep: speed-clp, signal: residual, indicator: ku, x: operating.shaft_frequency_hz, y: crack.clp_percent}
-  - {kind: indicator_map, id: residual-rms-map, sweep: speed-clp, signal: residual, indicator: rms, x: operating.shaft_frequency_hz, y: crack.clp_percent, table: long}
+  - {kind: indicator_map, id: residual-rms-map, sweep: speed-clp, signal: residual, indicator: rms, x: operating.shaft_frequency_hz, y: crack.clp_percent}
   - {kind: indicator_trend, id: residual-ku-over-clp, sweep: speed-clp, signal: residual, quantity: normalised, indicators: [ku], x: crack.clp_percent, series: operating.shaft_frequency_hz}

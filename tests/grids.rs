@@ -34,7 +34,7 @@ outputs:
   - {kind: spectrum, id: slow-mesh, sweep: g, case: 0, signal: original, band_khz: [0.4, 0.6]}
   - {kind: spectrum, id: fast-near-slow-mesh, sweep: g, case: 3, signal: original, band_khz: [0.4, 0.6]}
   - {kind: spectrum, id: fast-mesh, sweep: g, case: 3, signal: original, band_khz: [0.8, 1.2]}
-  - {kind: indicator_map, id: map, sweep: g, signal: original, indicator: rms, x: crack.clp_percent, y: operating.shaft_frequency_hz}
+  - {kind: indicator_map, id: map, sweep: g, signal: original, indicator: rms, x: crack.clp_percent, y: operating.shaft_frequency_hz, table: long}
 ";
 
 #[test]
@@ -142,4 +142,17 @@ fn the_mesh_frequency_peak_follows_the_shaft_speed() {
             .iter()
             .all(|s| s.y.iter().all(|v| v.is_finite() && *v > 0.0))
     );
+    // its long table: one row per case (case, x, y, value), the value the map's cell
+    let t = r.tables.iter().find(|t| t.id == "map-values").unwrap();
+    assert_eq!(t.rows.len(), 6);
+    assert_eq!(t.columns.len(), 4);
+    let cell = |r: usize, c: usize| match &t.rows[r][c] {
+        gearcrack::results::Cell::Number(v) => *v,
+        other => panic!("{other:?}"),
+    };
+    for k in 0..6 {
+        assert_eq!(cell(k, 1), [0.0, 15.0, 30.0][k % 3]);
+        assert_eq!(cell(k, 2), [20.0, 40.0][k / 3]);
+        assert_eq!(cell(k, 3), map.series[k / 3].y[k % 3]);
+    }
 }

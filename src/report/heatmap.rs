@@ -173,7 +173,7 @@ fn draw(fig: &Figure, w: u32, h: u32) -> Result<String, String> {
         .map_err(err)?;
         // the colour bar: low at the bottom, high at the top
         let (bx0, bx1) = (x1 + 16, x1 + 16 + 16);
-        let steps = 64;
+        let steps = 24;
         for k in 0..steps {
             let t0 = y1 as f64 - (k + 1) as f64 * (y1 - y0) as f64 / steps as f64;
             let t1 = y1 as f64 - k as f64 * (y1 - y0) as f64 / steps as f64;
