@@ -439,10 +439,14 @@ fn report_reads_a_directory_and_prints_timings() {
 #[test]
 fn the_example_in_the_docs_is_a_valid_experiment() {
     let doc = std::fs::read_to_string(root().join("docs/experiments.md")).unwrap();
-    let start = doc.find("```yaml\n").expect("a yaml example") + 8;
-    let end = start + doc[start..].find("```").unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    let f = experiment_file(dir.path(), "example.yaml", &doc[start..end]);
-    let o = bin().arg("check").arg(&f).output().unwrap();
-    assert!(o.status.success(), "{}", stderr(&o));
+    let blocks: Vec<&str> = doc.split("```yaml\n").skip(1).collect();
+    assert!(!blocks.is_empty(), "a yaml example");
+    // every example of the page
+    for (i, block) in blocks.into_iter().enumerate() {
+        let end = block.find("```").unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let f = experiment_file(dir.path(), &format!("example{i}.yaml"), &block[..end]);
+        let o = bin().arg("check").arg(&f).output().unwrap();
+        assert!(o.status.success(), "example {i}: {}", stderr(&o));
+    }
 }
