@@ -143,7 +143,7 @@ fn chromium_lays_out_the_whole_report_at_desktop_width() {
     let html = std::fs::read_to_string(&index).unwrap();
     assert!(
         // 1.2 MB until experiments/10-parameter-grid.yaml (two heat maps and a trend over a
-        // 6 × 4 grid) added about 45 kB to the 1.19 MB page
+        // 6 × 4 grid) added about 50 kB to the 1.19 MB page
         html.len() <= 1_300_000,
         "index.html is {} bytes, more than 1.3 MB",
         html.len()
