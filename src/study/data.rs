@@ -10,7 +10,7 @@ use super::metric::{Metric, MetricSource, Quantity, ScalarMetric, SignalKind};
 use super::needs::Needs;
 use crate::contact::{self, ContactAnalysis, Fig5Cases, Fig5Study};
 use crate::dynamics;
-use crate::experiment::Experiment;
+use crate::experiment::{Case, Experiment};
 use crate::fe::tooth::{FeToothModel, MeshSettings};
 use crate::params::CrackState;
 use crate::params::StiffnessMethod;
@@ -230,8 +230,9 @@ struct Simulated {
     clean: Arc<Vec<f64>>,
 }
 
-/// The noise reference of a sweep: its healthy clean signal with σ of n₂, and the RMS of the
-/// healthy case's own noisy signals (the indicators of every case are taken against them).
+/// The noise reference of a sweep's healthy case (case 0, or in a parameter grid the healthy
+/// case of one operating point): its clean signal with σ of n₂, and the RMS of its own noisy
+/// signals (the indicators of every case it references are taken against them).
 struct SweepRef<'c> {
     healthy: noise::HealthySignal<'c>,
     rms_original: Option<f64>,
@@ -350,10 +351,11 @@ impl<'a> StudyData<'a> {
     /// states are simulated [`dynamics::LANES`] at a time in SIMD lanes
     /// ([`dynamics::simulate_batch`]), the batches in parallel, and each case is reduced to its
     /// [`CaseSummary`] as soon as its state is simulated; only the cases of [`Needs::kept`] keep
-    /// their signals. The healthy case of every sweep with a case to compute is simulated first
-    /// (by every shard): its signal is the noise reference of the sweep's residuals. A case found
-    /// in `cache` is not computed (unless a figure draws its signals); every computed case is
-    /// stored there. `tick` is called after each case.
+    /// their signals. The healthy case of every sweep with a case to compute (in a parameter
+    /// grid, the healthy case of every operating point) is simulated first (by every shard): its
+    /// signal is the noise reference of the residuals. A case found in `cache` is not computed
+    /// (unless a figure draws its signals); every computed case is stored there. `tick` is called
+    /// after each case.
     pub fn run_cases(
         &mut self,
         needs: &Needs,
@@ -362,7 +364,7 @@ impl<'a> StudyData<'a> {
         tick: &(dyn Fn() + Sync),
     ) -> Result<(), StudyError> {
         let exp = self.exp;
-        let states = DistinctStates::of(exp);
+        let states = DistinctStates::simulations(exp);
         let users = states.users();
         let mut summaries: Vec<Vec<Option<CaseSummary>>> = exp
             .sweeps
@@ -414,53 +416,78 @@ impl<'a> StudyData<'a> {
                 &mut base_cache,
             )?;
         }
-        // the healthy references, then every sweep's reference case
-        let mut healthy_states: Vec<usize> = (0..exp.sweeps.len())
+        // the healthy references (case 0 of every sweep with a case to compute; in a parameter
+        // grid, the healthy case of every operating point), then every reference case
+        let reference = |s: usize, c: usize| exp.sweeps[s].cases[c].reference;
+        let ref_cases: Vec<(usize, usize)> = (0..exp.sweeps.len())
             .filter(|&s| need_ref[s])
-            .map(|s| states.index[s][0])
+            .flat_map(|s| {
+                (0..exp.sweeps[s].cases.len())
+                    .filter(move |&c| reference(s, c) == c)
+                    .map(move |c| (s, c))
+            })
             .collect();
+        let mut healthy_states: Vec<usize> =
+            ref_cases.iter().map(|&(s, c)| states.index[s][c]).collect();
         healthy_states.sort_unstable();
         healthy_states.dedup();
         let simulated = self.simulate_states(&healthy_states, &states, &base_cache)?;
+        // one FFT plan per record length and sample rate (the experiment's first)
+        let mut analyzers: Vec<SpectrumAnalyzer> = Vec::new();
         let n = simulated.first().map_or(0, |s| s.clean.len());
-        let analyzer = SpectrumAnalyzer::new(n, exp.simulation.sample_rate)
-            .map_err(|e| StudyError::Signal(e.to_string()))?;
+        let mut plans = vec![(n, exp.simulation.sample_rate)];
+        for (s, sw) in exp.sweeps.iter().enumerate() {
+            for c in (0..sw.cases.len()).filter(|&c| sw.cases[c].params.is_some()) {
+                let sim = exp.simulation_of(s, c);
+                let per_rev = (sim.sample_rate / exp.operating_of(s, c).shaft_frequency).round();
+                let kept = per_rev as usize * sim.kept_revolutions as usize;
+                plans.push((kept, sim.sample_rate));
+            }
+        }
+        for (n, fs) in plans {
+            if !analyzers
+                .iter()
+                .any(|a| a.len() == n && a.fs().to_bits() == fs.to_bits())
+            {
+                analyzers.push(
+                    SpectrumAnalyzer::new(n, fs).map_err(|e| StudyError::Signal(e.to_string()))?,
+                );
+            }
+        }
         let cx = CaseCx {
             exp,
             needs,
-            analyzer: &analyzer,
+            analyzers: &analyzers,
             peak_bands: &self.peak_bands,
             cpu: &self.cpu,
         };
-        let snr = cx.snr();
-        let mut refs: Vec<Option<SweepRef>> = Vec::with_capacity(exp.sweeps.len());
+        let mut refs: HashMap<(usize, usize), SweepRef<'_>> = HashMap::new();
         let mut outs = Vec::new();
         let mut bufs = Buffers::default();
-        for (s, row) in states.index.iter().enumerate() {
-            if !need_ref[s] {
-                refs.push(None);
-                continue;
-            }
+        for &(s, c) in &ref_cases {
+            let state = states.index[s][c];
             let k = healthy_states
-                .binary_search(&row[0])
+                .binary_search(&state)
                 .map_err(|_| StudyError::Internal("healthy reference not simulated".into()))?;
-            let healthy = noise::HealthySignal::new(&simulated[k].clean, snr)
+            let healthy = noise::HealthySignal::new(&simulated[k].clean, cx.snr(s, c))
                 .map_err(|e| StudyError::Signal(e.to_string()))?;
-            let (out, rms) = cx.case(s, 0, &simulated[k], &healthy, None, &mut bufs)?;
-            refs.push(Some(SweepRef {
-                healthy,
-                rms_original: rms[0],
-                rms_residual: rms[1],
-            }));
-            if shard.owns(row[0]) && missing(s, 0) {
+            let (out, rms) = cx.case(s, c, &simulated[k], &healthy, None, &mut bufs)?;
+            refs.insert(
+                (s, c),
+                SweepRef {
+                    healthy,
+                    rms_original: rms[0],
+                    rms_residual: rms[1],
+                },
+            );
+            if shard.owns(state) && missing(s, c) {
                 tick();
                 outs.push(out);
             }
         }
-        let reference = |s: usize| {
-            refs[s]
-                .as_ref()
-                .ok_or_else(|| StudyError::Internal("sweep reference not computed".into()))
+        let ref_of = |s: usize, c: usize| {
+            refs.get(&(s, reference(s, c)))
+                .ok_or_else(|| StudyError::Internal(format!("no reference for case {c}")))
         };
         // the other cases of the healthy states
         for (k, &state) in healthy_states.iter().enumerate() {
@@ -469,9 +496,9 @@ impl<'a> StudyData<'a> {
             }
             let more: Vec<CaseOut> = users[state]
                 .par_iter()
-                .filter(|&&(s, c)| c > 0 && missing(s, c))
+                .filter(|&&(s, c)| reference(s, c) != c && missing(s, c))
                 .map_init(Buffers::default, |b, &(s, c)| {
-                    let r = reference(s)?;
+                    let r = ref_of(s, c)?;
                     let out = cx.case(s, c, &simulated[k], &r.healthy, Some(r), b)?.0;
                     tick();
                     Ok(out)
@@ -492,7 +519,7 @@ impl<'a> StudyData<'a> {
                     let mut out = Vec::new();
                     for (&state, sim) in chunk.iter().zip(&sims) {
                         for &(s, c) in users[state].iter().filter(|&&(s, c)| missing(s, c)) {
-                            let r = reference(s)?;
+                            let r = ref_of(s, c)?;
                             out.push(cx.case(s, c, sim, &r.healthy, Some(r), b)?.0);
                             tick();
                         }
@@ -559,12 +586,16 @@ impl<'a> StudyData<'a> {
         };
         let cases: Vec<dynamics::Case<'_>> = meshes
             .iter()
-            .map(|m| dynamics::Case {
-                pair: &exp.pair,
-                op: &exp.operating,
-                sim: &exp.simulation,
-                opts: &exp.model,
-                stiffness: m,
+            .zip(chunk)
+            .map(|(m, &i)| {
+                let (s, c) = states.first[i];
+                dynamics::Case {
+                    pair: &exp.pair,
+                    op: exp.operating_of(s, c),
+                    sim: exp.simulation_of(s, c),
+                    opts: &exp.model,
+                    stiffness: m,
+                }
             })
             .collect();
         let out = dynamics::simulate_batch(&cases);
@@ -638,7 +669,8 @@ impl<'a> StudyData<'a> {
 struct CaseCx<'x> {
     exp: &'x Experiment,
     needs: &'x Needs,
-    analyzer: &'x SpectrumAnalyzer,
+    /// One FFT plan per record length and sample rate.
+    analyzers: &'x [SpectrumAnalyzer],
     peak_bands: &'x [[f64; 2]],
     cpu: &'x StageCpu,
 }
@@ -646,8 +678,8 @@ struct CaseCx<'x> {
 impl CaseCx<'_> {
     /// The SNR of the noise step: `snr_db: .inf` means no noise (docs/experiments.md): at the
     /// largest finite SNR, 10^(SNR/10) overflows, σ = 0 and the noise step adds exactly zero.
-    fn snr(&self) -> f64 {
-        match self.exp.simulation.snr_db {
+    fn snr(&self, s: usize, c: usize) -> f64 {
+        match self.exp.simulation_of(s, c).snr_db {
             f64::INFINITY => f64::MAX,
             snr => snr,
         }
@@ -670,11 +702,17 @@ impl CaseCx<'_> {
         let exp = self.exp;
         let signal_err = |e: &dyn std::fmt::Display| StudyError::Signal(e.to_string());
         let x = &sim.clean;
+        let fs = exp.simulation_of(s, c).sample_rate;
+        let analyzer = self
+            .analyzers
+            .iter()
+            .find(|a| a.len() == x.len() && a.fs().to_bits() == fs.to_bits())
+            .ok_or_else(|| StudyError::Internal(format!("no FFT plan for {} samples", x.len())))?;
         let info = noise::noisy_case_into(
             x,
             healthy,
-            self.snr(),
-            exp.simulation.seed,
+            self.snr(s, c),
+            exp.simulation_of(s, c).seed,
             noise_case_key(s, c),
             &mut b.original,
             &mut b.residual,
@@ -703,7 +741,7 @@ impl CaseCx<'_> {
         let keep = self.needs.keeps(s, c);
         let with_spectra = self.needs.spectra || keep == Some(true);
         let band = exp.analysis.spectrum_band;
-        let shaft = exp.operating.shaft_frequency;
+        let shaft = exp.operating_of(s, c).shaft_frequency;
         let prominence = MinProminence::RelativeToBandMax(exp.analysis.peak_prominence_ratio);
         let mut spectrum = |v: &[f64],
                             ind: Option<Indicators>|
@@ -716,12 +754,12 @@ impl CaseCx<'_> {
             if !with_spectra {
                 return Ok((summary, None));
             }
-            self.analyzer
+            analyzer
                 .amplitude_into(v, &mut b.fft, &mut b.amplitude)
                 .map_err(|e| signal_err(&e))?;
             let spec = Spectrum {
-                n: self.analyzer.len(),
-                fs: self.analyzer.fs(),
+                n: analyzer.len(),
+                fs: analyzer.fs(),
                 amplitude: std::mem::take(&mut b.amplitude),
             };
             summary.band_peak = spec
@@ -793,6 +831,10 @@ pub fn largest_drop(healthy: &StiffnessCase, st: &StiffnessCase) -> f64 {
         .fold(0.0, f64::max)
 }
 
+fn crack_key(c: &CrackState) -> Vec<u64> {
+    c.lengths.iter().map(|q| q.to_bits()).collect()
+}
+
 /// The distinct crack states of an experiment (bit-exact), in first-seen order.
 pub struct DistinctStates {
     /// (sweep, case) of the first case with each distinct state.
@@ -802,8 +844,40 @@ pub struct DistinctStates {
 }
 
 impl DistinctStates {
+    /// The distinct crack states (what the mesh stiffness depends on).
     pub fn of(exp: &Experiment) -> Self {
-        let key = |c: &CrackState| c.lengths.iter().map(|q| q.to_bits()).collect::<Vec<u64>>();
+        Self::by(exp, |_, _, case| crack_key(&case.cracks))
+    }
+
+    /// The distinct simulations: the crack state and, for a grid case, its operating point
+    /// (operating parameters and sampling, bit-exact; the noise settings do not count). Outside
+    /// parameter grids the same states as [`Self::of`].
+    pub fn simulations(exp: &Experiment) -> Self {
+        Self::by(exp, |s, c, case| {
+            let mut key = crack_key(&case.cracks);
+            if case.params.is_some() {
+                let (o, m) = (exp.operating_of(s, c), exp.simulation_of(s, c));
+                key.extend(
+                    [
+                        o.input_torque,
+                        o.load_torque,
+                        o.shaft_frequency,
+                        o.friction_coefficient,
+                        o.bearing_stiffness,
+                        o.bearing_damping,
+                        o.mesh_damping,
+                        m.sample_rate,
+                        m.phase_offset,
+                    ]
+                    .map(f64::to_bits),
+                );
+                key.extend([m.revolutions, m.kept_revolutions].map(u64::from));
+            }
+            key
+        })
+    }
+
+    fn by(exp: &Experiment, key: impl Fn(usize, usize, &Case) -> Vec<u64>) -> Self {
         let mut seen: HashMap<Vec<u64>, usize> = HashMap::new();
         let mut first = Vec::new();
         let index = exp
@@ -817,7 +891,7 @@ impl DistinctStates {
                     .enumerate()
                     .map(|(c, case)| {
                         let n = first.len();
-                        *seen.entry(key(&case.cracks)).or_insert_with(|| {
+                        *seen.entry(key(s, c, case)).or_insert_with(|| {
                             first.push((s, c));
                             n
                         })
@@ -880,6 +954,10 @@ impl MetricSource for StudyData<'_> {
 
     fn x(&self, sweep: usize, case: usize) -> f64 {
         self.exp.sweeps[sweep].cases[case].x
+    }
+
+    fn reference(&self, sweep: usize, case: usize) -> usize {
+        self.exp.sweeps[sweep].cases[case].reference
     }
 
     fn sweep_id(&self, sweep: usize) -> &str {

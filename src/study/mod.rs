@@ -96,12 +96,12 @@ pub fn check_all(paths: &[PathBuf]) -> Result<Vec<(Experiment, Vec<String>)>, In
         .collect()
 }
 
-/// Number of cases whose signals a shard of an experiment analyses (those of the crack states
-/// it owns), for progress bars.
+/// Number of cases whose signals a shard of an experiment analyses (those of the simulations
+/// it owns: one per distinct crack state and operating point), for progress bars.
 pub fn case_count(exp: &Experiment, shard: Shard) -> usize {
     match Plan::new(exp) {
         Ok(p) if p.needs.dynamics => {
-            let states = data::DistinctStates::of(exp);
+            let states = data::DistinctStates::simulations(exp);
             states
                 .users()
                 .iter()

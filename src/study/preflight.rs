@@ -97,7 +97,7 @@ pub fn models(exp: &Experiment, mesh: &MeshGeometry, needs: &Needs) -> Result<()
 pub const MAX_SIMULATED_SAMPLES: f64 = 1e7;
 
 /// The signals of the cases a figure draws are held until the figures are built: their total
-/// is bounded.
+/// is bounded (each case's record at its own operating point).
 fn simulation_budget(exp: &Experiment, needs: &Needs) -> Result<(), InputError> {
     let kept_cases: std::collections::HashSet<(usize, usize)> = needs
         .kept
@@ -112,15 +112,31 @@ fn simulation_budget(exp: &Experiment, needs: &Needs) -> Result<(), InputError> 
         })
         .collect();
     let held = kept_cases.len();
-    let s = &exp.simulation;
-    let kept =
-        (s.sample_rate / exp.operating.shaft_frequency).round() * f64::from(s.kept_revolutions);
-    if held as f64 * kept > MAX_SIMULATED_SAMPLES {
+    let kept_of = |s: &crate::params::SimulationParams, f: f64| {
+        (s.sample_rate / f).round() * f64::from(s.kept_revolutions)
+    };
+    let kept = kept_of(&exp.simulation, exp.operating.shaft_frequency);
+    let total: f64 = kept_cases
+        .iter()
+        .filter(|&&(sw, c)| exp.sweeps.get(sw).is_some_and(|s| c < s.cases.len()))
+        .map(|&(sw, c)| {
+            kept_of(
+                exp.simulation_of(sw, c),
+                exp.operating_of(sw, c).shaft_frequency,
+            )
+        })
+        .sum();
+    if total > MAX_SIMULATED_SAMPLES {
         return Err(exp.error(
             "outputs",
             format!(
-                "experiment `{}`: the figures draw the full signals of {held} cases × {kept} kept samples each, more than the {MAX_SIMULATED_SAMPLES:e} samples one experiment may hold",
-                exp.id
+                "experiment `{}`: the figures draw the full signals of {held} cases × {} kept samples each, more than the {MAX_SIMULATED_SAMPLES:e} samples one experiment may hold",
+                exp.id,
+                if total == held as f64 * kept {
+                    kept.to_string()
+                } else {
+                    format!("{} on average", (total / held as f64).round())
+                }
             ),
             Some("draw fewer cases (time_signal, spectrum, condition_trend, noise_sensitivity), use fewer kept_revolutions or a lower sample_rate_hz, or split the study into several experiments".into()),
         ));
@@ -206,17 +222,49 @@ fn sampling(
     let kmax = (0..3600)
         .map(|i| table.total(2.0 * std::f64::consts::PI * i as f64 / 3600.0))
         .fold(0.0, f64::max);
-    crate::dynamics::check_sampling(&exp.pair, &exp.operating, &exp.simulation, mesh, kmax).map_err(
-        |e| match &e {
-            crate::dynamics::DynamicsError::Parameter { field, reason } => exp.error(
-                field,
-                format!("experiment `{}`: {reason}", exp.id),
-                Some(format!(
-                    "RK4 at the sample rate must resolve the stiffest healthy mesh; keep sample_rate_hz a whole multiple of the shaft frequency ({} Hz)",
-                    exp.operating.shaft_frequency
-                )),
-            ),
-            other => exp.error("simulation", format!("experiment `{}`: {other}", exp.id), None),
-        },
-    )
+    // the experiment's operating point, then each grid case's own (once per parameter set)
+    let mut points: Vec<(Option<(usize, usize)>, &crate::experiment::CaseParams)> = Vec::new();
+    for (i, sw) in exp.sweeps.iter().enumerate() {
+        for (c, case) in sw.cases.iter().enumerate() {
+            if let Some(p) = &case.params
+                && !points.iter().any(|(_, q)| std::ptr::eq(*q, &**p))
+            {
+                points.push((Some((i, c)), p));
+            }
+        }
+    }
+    let own = crate::experiment::CaseParams {
+        operating: exp.operating.clone(),
+        simulation: exp.simulation.clone(),
+    };
+    points.insert(0, (None, &own));
+    for (at, p) in points {
+        crate::dynamics::check_sampling(&exp.pair, &p.operating, &p.simulation, mesh, kmax)
+            .map_err(|e| match (&e, at) {
+                (crate::dynamics::DynamicsError::Parameter { field, reason }, None) => exp.error(
+                    field,
+                    format!("experiment `{}`: {reason}", exp.id),
+                    Some(format!(
+                        "RK4 at the sample rate must resolve the stiffest healthy mesh; keep sample_rate_hz a whole multiple of the shaft frequency ({} Hz)",
+                        exp.operating.shaft_frequency
+                    )),
+                ),
+                (crate::dynamics::DynamicsError::Parameter { field, reason }, Some((i, c))) => {
+                    exp.error(
+                        &format!("sweeps[{i}]"),
+                        format!(
+                            "experiment `{}`, sweep `{}`, case {c} ({}): `{field}`: {reason}",
+                            exp.id, exp.sweeps[i].id, exp.sweeps[i].cases[c].label
+                        ),
+                        Some(
+                            "RK4 at the sample rate must resolve the stiffest healthy mesh at every operating point of the grid".into(),
+                        ),
+                    )
+                }
+                (other, _) => {
+                    exp.error("simulation", format!("experiment `{}`: {other}", exp.id), None)
+                }
+            })?;
+    }
+    Ok(())
 }

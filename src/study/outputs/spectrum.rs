@@ -120,7 +120,10 @@ impl Kind for Spectrum {
             band_peak: spec.band_peak(ab[0], ab[1]),
             counted: self
                 .count_band
-                .map(|cb| spec.harmonic_peaks(exp.operating.shaft_frequency, cb[0], cb[1], prom)),
+                .map(|cb| {
+                    let shaft = exp.operating_of(self.sweep, self.case).shaft_frequency;
+                    spec.harmonic_peaks(shaft, cb[0], cb[1], prom)
+                }),
         })
     }
 
@@ -165,7 +168,7 @@ impl Kind for Spectrum {
         ));
         f.x_range = Some([units::to_khz(band[0]), units::to_khz(band[1])]);
         f.highlight = self.count_band.map(|b| [units::to_khz(b[0]), units::to_khz(b[1])]);
-        let shaft = exp.operating.shaft_frequency;
+        let shaft = exp.operating_of(self.sweep, self.case).shaft_frequency;
         for p in &data.labelled {
             let h = p.harmonic(shaft);
             f.annotations.push(Annotation {

@@ -58,7 +58,7 @@ impl Kind for TimeSignal {
         let summary = d
             .summary(self.sweep, self.case)
             .ok_or_else(|| StudyError::Internal("case not analysed".into()))?;
-        let fs = exp.simulation.sample_rate;
+        let fs = exp.simulation_of(self.sweep, self.case).sample_rate;
         let y = sc.signal(self.signal);
         let word = capitalise(self.signal.word());
         let mut f = figure(
