@@ -217,3 +217,28 @@ pub(super) fn owns_colour(s: &Series) -> bool {
 pub(super) fn in_legend(s: &Series) -> bool {
     !s.name.is_empty() && !matches!(s.style, SeriesStyle::Thin)
 }
+
+/// Per series of a chart: the earlier series whose line it covers (same x, every y within
+/// 1 % of the axis span, a few pixels), so that the later one is drawn dashed and its legend says so.
+pub(super) fn coinciding(fig: &Figure, y_axis: [f64; 2], log: bool) -> Vec<Option<usize>> {
+    let s = &fig.series;
+    let tol = 0.01 * (y_axis[1] - y_axis[0]).abs();
+    let at = |v: f64| if log { v.log10() } else { v };
+    (0..s.len())
+        .map(|j| {
+            if fig.kind != FigureKind::Chart || !owns_colour(&s[j]) || s[j].y.len() < 2 {
+                return None;
+            }
+            (0..j).find(|&i| {
+                owns_colour(&s[i])
+                    && s[i].x == s[j].x
+                    && s[i].y.len() == s[j].y.len()
+                    && s[i]
+                        .y
+                        .iter()
+                        .zip(&s[j].y)
+                        .all(|(a, b)| (at(*a) - at(*b)).abs() <= tol)
+            })
+        })
+        .collect()
+}

@@ -202,6 +202,8 @@ struct Frame {
     /// height (px) that zoom takes (0 without one).
     inset: Option<[f64; 2]>,
     inset_h: u32,
+    /// Per series: the earlier series it coincides with (drawn dashed over it), if any.
+    coincide: Vec<Option<usize>>,
 }
 
 impl Frame {
@@ -242,7 +244,20 @@ impl Frame {
                 short_title(&format!("x — {zoom} · {subtitle}"), width).1
             };
         }
-        let mut entries = legend_entries(&fig.series, &looks);
+        let coincide = coinciding(fig, y, log_y);
+        let named: Vec<Series> = fig
+            .series
+            .iter()
+            .zip(&coincide)
+            .map(|(s, c)| match c {
+                Some(i) => Series {
+                    name: format!("{} (dashed: on {})", s.name, fig.series[*i].name),
+                    ..s.clone()
+                },
+                None => s.clone(),
+            })
+            .collect();
+        let mut entries = legend_entries(&named, &looks);
         let title_lc = fig.title.to_lowercase();
         if let [only] = entries.as_slice()
             && only
@@ -316,6 +331,7 @@ impl Frame {
             zoomable: matches!(fig.kind, FigureKind::TimeSeries | FigureKind::Spectrum),
             inset,
             inset_h,
+            coincide,
         };
         frame.plot = frame.plot_box();
         frame
@@ -420,11 +436,12 @@ impl Frame {
     fn data_layer(&self, fig: &Figure) -> Result<String, String> {
         let (dw, dh) = self.data_size();
         let mut out = self.band_shade();
-        for (s, look) in fig.series.iter().zip(&self.looks) {
+        for ((s, look), on) in fig.series.iter().zip(&self.looks).zip(&self.coincide) {
             let body = layer_of(dw, dh, false, |root| {
                 self.draw_series_on(root, s, look.colour)
             })?;
             let dash = match s.style {
+                _ if on.is_some() => " stroke-dasharray=\"6 6\"",
                 SeriesStyle::Dashed => " stroke-dasharray=\"8 5\"",
                 SeriesStyle::Envelope => " stroke-dasharray=\"5 4\"",
                 _ => "",

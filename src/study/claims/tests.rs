@@ -52,19 +52,19 @@ impl MetricSource for Fake {
     }
 }
 
+fn spec(check: Check) -> ClaimSpec {
+    ClaimSpec {
+        id: "c".into(),
+        statement: "s".into(),
+        paper_figure: None,
+        paper_value: String::new(),
+        check,
+        item: 0,
+    }
+}
+
 fn claim(check: Check) -> Verdict {
-    evaluate(
-        &ClaimSpec {
-            id: "c".into(),
-            statement: "s".into(),
-            paper_figure: None,
-            paper_value: String::new(),
-            check,
-            item: 0,
-        },
-        &Fake,
-    )
-    .verdict
+    evaluate(&spec(check), &Fake).verdict
 }
 
 const KU: Metric = Metric::Indicator(Indicator::Ku);
@@ -245,14 +245,6 @@ impl MetricSource for Noisy {
 #[test]
 fn a_trend_failing_only_inside_the_noise_band_is_within_noise() {
     // Peak 1, 3, 2, 1.5: two steps against a rise (−1 and −0.5)
-    let spec = |check| ClaimSpec {
-        id: "c".into(),
-        statement: "s".into(),
-        paper_figure: None,
-        paper_value: String::new(),
-        check,
-        item: 0,
-    };
     let rise = || mono(vec![PEAK], Direction::Increasing);
     let wide = evaluate(&spec(rise()), &Noisy(1.0));
     assert_eq!(wide.verdict, Verdict::WithinNoise, "{}", wide.observed);

@@ -2,7 +2,7 @@
 //! carry their unit in the name when `quantity` is `value` (`peak_m`, `rms_m`,
 //! `spectral_peak_m`, `min_mesh_force_n`). One claim per expected value.
 
-use super::kind::{ClaimKind, Head, Parsed, need_metrics, signal};
+use super::kind::{ClaimKind, Head, Parsed, need_metrics, signal, words};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::results::ClaimNumber;
@@ -106,7 +106,7 @@ impl ClaimKind for Values {
             .into_iter()
             .map(|(name, metric, v)| Parsed {
                 id: format!("{}-{}", head.id, metric.name()),
-                statement: format!("{} — {}", head.statement, metric.label())
+                statement: format!("{} — {}", head.statement, words(metric))
                     .trim()
                     .to_string(),
                 paper_value: format!("{name} = {v}"),

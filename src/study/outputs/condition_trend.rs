@@ -155,8 +155,13 @@ impl Kind for ConditionTrend {
             m,
             FigureKind::Chart,
             format!(
-                "Standard gear condition indicators (beyond the paper), {}",
-                quantity.label()
+                "Standard gear condition indicators (beyond the paper), {} — {}",
+                quantity.label(),
+                self.sweeps
+                    .iter()
+                    .map(|&s| exp.sweeps[s].label.as_str())
+                    .collect::<Vec<_>>()
+                    .join("; ")
             ),
             &first.x_label,
             match quantity {
