@@ -1577,11 +1577,9 @@ pub(crate) mod tests {
     #[test]
     fn a_negative_shift_sum_keeps_the_standard_clearance() {
         let mut p = paper_pair();
-        p.pinion.teeth = 18;
-        p.gear.teeth = 19;
         p.gear.profile_shift = -0.144;
         let k = tip_shortening_coefficient(&p).unwrap();
-        assert!(k > 0.004 && k < 0.006, "{k}");
+        assert!((k - 0.00302).abs() < 1e-5, "{k}");
         let pin = ToothGeometry::new(&p, &p.pinion, RootAngle::Geometric, "pinion").unwrap();
         let gear = ToothGeometry::new(&p, &p.gear, RootAngle::Geometric, "gear").unwrap();
         let mesh = MeshGeometry::from_teeth(pin.clone(), gear.clone()).unwrap();
