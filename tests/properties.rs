@@ -527,7 +527,7 @@ proptest! {
             .and_then(|l| l.strip_suffix(" (0 sweeps, 1 outputs, 0 claims)\n"));
         prop_assert!(printed.is_some(), "{stdout}");
         // the title as YAML gives it back (a line break in it may be folded)
-        let loaded = app::check(&[file.clone()]).unwrap().remove(0).0.title;
+        let loaded = app::check(std::slice::from_ref(&file)).unwrap().remove(0).0.title;
         prop_assert_eq!(unescape_terminal(printed.unwrap()), loaded);
     }
 }
