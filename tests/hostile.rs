@@ -255,9 +255,11 @@ fn counts_and_numbers_from_the_file_never_overflow() {
             vec!["exp.yaml:4", "pinion_teeth"],
         ),
         (
-            "600 cases at 100 revolutions, the highest sample rate",
+            // the signals of every case drawn (a condition trend): the held signals are bounded
+            // (the other cases are streamed, docs/experiments.md "Limits")
+            "600 drawn cases at 100 revolutions, the highest sample rate",
             format!(
-                "{HEAD}simulation: {{sample_rate_hz: 1000000, revolutions: 100, kept_revolutions: 20}}\nsweeps:\n  - id: clp\n    cases:\n      - {{label: h}}\n{}{OUT}",
+                "{HEAD}simulation: {{sample_rate_hz: 1000000, revolutions: 100, kept_revolutions: 20}}\nsweeps:\n  - id: clp\n    cases:\n      - {{label: h}}\n{}outputs:\n  - {{kind: condition_trend, id: c, sweeps: [clp], quantity: value}}\n",
                 (1..600)
                     .map(|i| format!(
                         "      - {{cracks: [{{tooth: {}, clp_percent: {}}}]}}\n",
@@ -266,7 +268,7 @@ fn counts_and_numbers_from_the_file_never_overflow() {
                     ))
                     .collect::<String>()
             ),
-            vec!["exp.yaml:5", "sweeps", "samples"],
+            vec!["exp.yaml", "outputs", "samples"],
         ),
         (
             "20000 healthy cases",
