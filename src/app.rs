@@ -65,6 +65,9 @@ pub struct RunOptions {
     /// Allow `jobs` above the number of CPUs (up to [`MAX_JOBS`]).
     pub force_jobs: bool,
     pub timings: bool,
+    /// Rerun every experiment with this `model.stiffness_method` and report that run, with each
+    /// claim's verdict under both methods (docs/model.md §3.5).
+    pub stiffness_method: Option<crate::params::StiffnessMethod>,
 }
 
 /// The most worker threads even with `--force-jobs`.
@@ -139,6 +142,7 @@ pub fn compute(
     Ok((
         StudyResults {
             experiments: results,
+            stiffness_methods: None,
         },
         t,
     ))
@@ -203,11 +207,28 @@ pub fn run(files: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError>
         let t_load = Instant::now();
         let exps = study::load_all(files)?;
         let load = t_load.elapsed();
-        let total: usize = exps.iter().map(study::simulation_count).sum();
+        let runs = 1 + opts.stiffness_method.is_some() as usize;
+        let total: usize = runs * exps.iter().map(study::simulation_count).sum::<usize>();
         let bar = progress_bar(total);
         bar.set_message("simulating");
         let tick = || bar.inc(1);
-        let (results, timings) = compute(&exps, &tick)?;
+        let (results, timings) = match opts.stiffness_method {
+            None => compute(&exps, &tick)?,
+            Some(m) => {
+                let (own, _) = compute(&exps, &tick)?;
+                let over = study::methods::with_stiffness_method(&exps, m);
+                let (mut results, timings) = compute(&over, &tick)?;
+                let own_method = match exps.first().map(|e| e.model.stiffness_method) {
+                    Some(o) if exps.iter().all(|e| e.model.stiffness_method == o) => {
+                        study::methods::method_name(o)
+                    }
+                    _ => "as written",
+                };
+                results.stiffness_methods =
+                    Some(study::methods::compare(&own, &results, own_method, m));
+                (results, timings)
+            }
+        };
         bar.finish_and_clear();
         let t_write = Instant::now();
         let commit = files

@@ -2,6 +2,7 @@
 
 use clap::{Parser, Subcommand};
 use gearcrack::app::{self, AppError, RunOptions};
+use gearcrack::params::StiffnessMethod;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -57,6 +58,10 @@ struct RunArgs {
     /// Print the time of each stage to stderr.
     #[arg(long)]
     timings: bool,
+    /// Rerun every experiment with this single-tooth stiffness method and report that run; the
+    /// scorecard then lists each claim's verdict under both methods.
+    #[arg(long, value_parser = ["potential_energy", "finite_element"])]
+    stiffness_method: Option<String>,
 }
 
 impl RunArgs {
@@ -66,6 +71,10 @@ impl RunArgs {
             jobs: self.jobs,
             force_jobs: self.force_jobs,
             timings: self.timings,
+            stiffness_method: self.stiffness_method.map(|m| match m.as_str() {
+                "finite_element" => StiffnessMethod::FiniteElement,
+                _ => StiffnessMethod::PotentialEnergy,
+            }),
         }
     }
 }

@@ -9,6 +9,29 @@ use serde::Serialize;
 #[derive(Debug, Clone, Serialize)]
 pub struct StudyResults {
     pub experiments: Vec<ExperimentResult>,
+    /// Set by a run with a stiffness-method override: every claim's verdict under each method.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stiffness_methods: Option<MethodComparison>,
+}
+
+/// The paper's claims under two single-tooth stiffness methods (docs/model.md §3.5): the
+/// experiments as written and the whole study rerun with `model.stiffness_method` overridden.
+#[derive(Debug, Clone, Serialize)]
+pub struct MethodComparison {
+    /// The two methods, as written in YAML: the experiments' own, then the override.
+    pub methods: [String; 2],
+    pub claims: Vec<ClaimByMethod>,
+}
+
+/// One claim's verdict under each method of [`MethodComparison::methods`].
+#[derive(Debug, Clone, Serialize)]
+pub struct ClaimByMethod {
+    pub experiment: String,
+    pub claim: String,
+    pub statement: String,
+    pub verdicts: [Verdict; 2],
+    /// The verdicts differ: the paper's conclusion depends on the stiffness method.
+    pub changed: bool,
 }
 
 /// Everything one experiment produced.

@@ -296,6 +296,12 @@ struct LoadedBoundary {
     tol: f64,
 }
 
+/// Number of runs of a tooth outline from its left fillet foot to its right one: all but the
+/// closing root arc (seven with radial flanks, five when the fillet meets the involute).
+fn flank_runs(outline: &ToothOutline) -> usize {
+    outline.runs.len() - 1
+}
+
 /// The loaded tooth's fine boundary from its left fillet foot to its right one, with vertices at
 /// the load points and the patch ends (± b); returns it, its hard points (run junctions, patch
 /// points) and the crack mouth (the top of the right fillet).
@@ -303,13 +309,15 @@ fn loaded_tooth_line(
     fine: &ToothOutline,
     positions: &[LoadPosition],
 ) -> (Vec<[f64; 2]>, Vec<usize>, [f64; 2]) {
-    let runs = &fine.runs;
-    // Tooth 0 from the left foot to the right foot (runs 0..=6), run junctions as hard points.
-    let t0_end = runs[6].last;
+    let runs = &fine.runs[..flank_runs(fine)];
+    // Tooth 0 from the left foot to the right foot (every run but the root arc), run junctions
+    // as hard points.
+    let right_fillet = runs[runs.len() - 1];
+    let t0_end = right_fillet.last;
     let mut t0: Vec<[f64; 2]> = fine.points[..=t0_end].to_vec();
-    let mut hard: Vec<usize> = runs[..7].iter().map(|r| r.first).chain([t0_end]).collect();
-    // Crack mouth = the junction of the right radial flank and fillet (the top of the fillet).
-    let mouth_index = runs[6].first;
+    let mut hard: Vec<usize> = runs.iter().map(|r| r.first).chain([t0_end]).collect();
+    // Crack mouth = the top of the right fillet (where it meets the radial flank or involute).
+    let mouth_index = right_fillet.first;
     // Load points, then the patch ends at ± b along the boundary.
     let cum = arc_lengths(&t0);
     let mut centres: Vec<(f64, usize)> = positions
@@ -379,7 +387,7 @@ fn outer_loop(
             break;
         }
         let rot = (k + 1) as f64 * gamma;
-        for run in &coarse.runs[..7] {
+        for run in &coarse.runs[..flank_runs(coarse)] {
             let pts: Vec<[f64; 2]> = coarse
                 .run_points(run)
                 .iter()
@@ -500,7 +508,7 @@ fn gear_domain(
         pts[0] = mouth;
         pts
     });
-    let root_lines = [0usize, 6]
+    let root_lines = [0usize, flank_runs(&coarse) - 1]
         .iter()
         .map(|&k| coarse.run_points(&coarse.runs[k]).to_vec())
         .collect();

@@ -42,6 +42,9 @@ struct PageView {
     experiments: Vec<ExperimentView>,
     shared_parameters: Vec<RowView>,
     shared_assumptions: Vec<RowView>,
+    /// With a stiffness-method override: the two methods and, per claim, both verdicts.
+    methods: Option<[String; 2]>,
+    method_rows: Vec<[String; 4]>,
     footer: String,
 }
 
@@ -886,6 +889,20 @@ pub fn render(
         experiments,
         shared_parameters,
         shared_assumptions,
+        methods: results.stiffness_methods.as_ref().map(|m| m.methods.clone()),
+        method_rows: results
+            .stiffness_methods
+            .iter()
+            .flat_map(|m| &m.claims)
+            .map(|c| {
+                [
+                    format!("{} ({})", c.statement, c.experiment),
+                    verdict_word(c.verdicts[0]).into(),
+                    verdict_word(c.verdicts[1]).into(),
+                    if c.changed { "changes" } else { "same" }.into(),
+                ]
+            })
+            .collect(),
         footer: format!(
             "gearcrack {}{} — run time {} s. Noise comes from seeded ChaCha generators; the seeds are in the parameter tables.",
             meta.version,

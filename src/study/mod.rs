@@ -6,6 +6,7 @@
 mod claims;
 mod data;
 mod error;
+pub mod methods;
 mod metric;
 mod needs;
 mod outputs;
