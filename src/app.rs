@@ -70,6 +70,9 @@ pub struct RunOptions {
     pub shard: Option<Shard>,
     /// The results cache directory (`--cache DIR`).
     pub cache: Option<PathBuf>,
+    /// Rerun every experiment with this `model.stiffness_method` and report that run, with each
+    /// claim's verdict under both methods (docs/model.md §3.5).
+    pub stiffness_method: Option<crate::params::StiffnessMethod>,
 }
 
 /// The most worker threads even with `--force-jobs`.
@@ -167,6 +170,7 @@ pub fn compute_with(
     Ok((
         StudyResults {
             experiments: results,
+            stiffness_methods: None,
         },
         t,
     ))
@@ -231,8 +235,18 @@ pub fn run(files: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError>
         let t_load = Instant::now();
         let exps = study::load_all(files)?;
         let load = t_load.elapsed();
+        if opts.shard.is_some() && opts.stiffness_method.is_some() {
+            return Err(AppError::Usage(
+                "--shard and --stiffness-method cannot be combined: shard each method's run separately (set model.stiffness_method in the experiments)".into(),
+            ));
+        }
         let shard = opts.shard.unwrap_or(Shard::ALL);
-        let total: usize = exps.iter().map(|e| study::case_count(e, shard)).sum();
+        let runs = 1 + opts.stiffness_method.is_some() as usize;
+        let total: usize = runs
+            * exps
+                .iter()
+                .map(|e| study::case_count(e, shard))
+                .sum::<usize>();
         let cache = opts
             .cache
             .as_deref()
@@ -263,7 +277,23 @@ pub fn run(files: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError>
                 shard: Some(shard),
             });
         }
-        let (results, timings) = compute_with(&exps, cache.as_ref(), &tick)?;
+        let (results, timings) = match opts.stiffness_method {
+            None => compute_with(&exps, cache.as_ref(), &tick)?,
+            Some(m) => {
+                let (own, _) = compute_with(&exps, cache.as_ref(), &tick)?;
+                let over = study::methods::with_stiffness_method(&exps, m);
+                let (mut results, timings) = compute_with(&over, cache.as_ref(), &tick)?;
+                let own_method = match exps.first().map(|e| e.model.stiffness_method) {
+                    Some(o) if exps.iter().all(|e| e.model.stiffness_method == o) => {
+                        study::methods::method_name(o)
+                    }
+                    _ => "as written",
+                };
+                results.stiffness_methods =
+                    Some(study::methods::compare(&own, &results, own_method, m));
+                (results, timings)
+            }
+        };
         bar.finish_and_clear();
         let t_write = Instant::now();
         let commit = files
@@ -582,6 +612,7 @@ pub fn merge(dirs: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError
     }
     let results = StudyResults {
         experiments: results,
+        stiffness_methods: None,
     };
     let t_write = Instant::now();
     let meta = RunMeta {

@@ -134,7 +134,7 @@ proptest! {
         std::fs::write(&file, v.yaml()).unwrap();
         let files = [file];
         let checked = app::check(&files);
-        let opts = RunOptions { out: dir.path().join("out"), jobs: Some(1), force_jobs: false, timings: false, shard: None, cache: None };
+        let opts = RunOptions { out: dir.path().join("out"), jobs: Some(1), force_jobs: false, timings: false, shard: None, cache: None, stiffness_method: None };
         let ran = app::run(&files, &opts);
         match (&checked, &ran) {
             (Ok(_), Ok(s)) => {
@@ -446,6 +446,7 @@ proptest! {
     #[test]
     fn html_text_unescapes_to_the_text_and_adds_no_markup(title in hostile_text(), description in hostile_text().prop_map(|d| d.replace('\n', " "))) {
         let results = StudyResults {
+            stiffness_methods: None,
             experiments: vec![ExperimentResult {
                 id: "e".into(),
                 title: format!("\u{e000}{title}\u{e001}"),

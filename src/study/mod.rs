@@ -8,6 +8,7 @@ mod cache;
 mod claims;
 mod data;
 mod error;
+pub mod methods;
 mod metric;
 mod needs;
 mod noise_band;
