@@ -16,20 +16,11 @@ description: |
   (docs/model.md P12), so at the lowest load position a 45 % crack removes about 43 % of the
   stiffness by FE against about 20 % by the PEM.
 
-  The table of K_T levels puts the mesh stiffness over one revolution by both methods (healthy and
-  with CLP 45 % on tooth #1; FE as in experiment 09b: centre-line K_i of pinion and gear at
-  AR = i/8, sixth-degree fits, constant Hertz) beside ISO 6336-1 method B and three published
-  potential-energy codes. The literature rows are quoted numbers, not gearcrack outputs, and they
-  are for a 10 mm bore, while this experiment keeps the base file's bore radius of 7.65 mm (a
-  larger bore softens the rim a little; gearcrack's PEM gives 3.477e8 N/m mean with a 10 mm bore).
-  The PEM codes differ from each other and from gearcrack by their decisions, not by the energy
-  integrals: where the beam is clamped (root circle here, base circle in some codes), whether the
-  fillet-foundation term is Sainsot's or left out, and which fillet is drawn; two of them sit
-  about 9 % above gearcrack's PEM, one 1–2 % above. The FE route lands about 8 % above
-  gearcrack's PEM mean because the whole-gear FE tooth is stiffer than the beam-plus-foundation
-  idealisation at every load position, 2–7 % for the pinion (the fe-tooth-stiffness table) and
-  more for the gear with its wider rim; its healthy mean is within
-  0.1 % of ISO 6336's value with the empirical C_M = 0.8, and 20 % below ISO's theoretical value.
+  The K_T-level table sets both methods (healthy, CLP 45 %) beside ISO 6336-1 method B and three
+  published PEM codes. Literature rows are quoted, not computed, and are for a 10 mm bore (here
+  7.65 mm). The codes differ by decisions (clamp at the root or base circle, foundation term,
+  fillet), not by the integrals. FE is about 8 % above gearcrack's PEM (its tooth is stiffer at
+  every position) and within 0.1 % of ISO with C_M = 0.8.
 base: base/paper.yaml
 
 sweeps:

@@ -175,7 +175,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
         value: value.into(),
         meaning: meaning.into(),
     };
-    vec![
+    let mut rows = vec![
         a(
             "model.crack_model",
             match m.crack_model {
@@ -264,21 +264,6 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
             "Angle of the stiffness-ratio curve of Fig. 11: roll angle α1 + α2, or polar angle of the load point (docs/model.md §2.8).",
         ),
         a(
-            "model.stiffness_method",
-            match m.stiffness_method {
-                StiffnessMethod::PotentialEnergy => "potential_energy",
-                StiffnessMethod::FiniteElement => "finite_element",
-            },
-            match m.stiffness_method {
-                StiffnessMethod::PotentialEnergy => {
-                    "Single-tooth stiffness of the mesh-stiffness chain by the potential-energy method: bending, shear, axial and fillet-foundation compliances (docs/model.md §2)."
-                }
-                StiffnessMethod::FiniteElement => {
-                    "Single-tooth stiffness of the chain as the paper took it: 2-D finite-element K_i = F/δ_i (centre-line deflection) at AR = i/8, sixth-degree fit of K_i/K_max against AR, Hertz added as a constant; pinion and gear both by FE (docs/model.md §3.5)."
-                }
-            },
-        ),
-        a(
             "model.initial_conditions",
             match m.initial_conditions {
                 InitialConditions::Zero => "zero",
@@ -289,15 +274,7 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
         a(
             "fixed",
             "—",
-            &format!(
-                "{}; Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (docs/model.md §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (docs/model.md §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
-                match m.stiffness_method {
-                    StiffnessMethod::PotentialEnergy =>
-                        "Potential-energy stiffness instead of the paper's SolidWorks FE study",
-                    StiffnessMethod::FiniteElement =>
-                        "Open 2-D FE stiffness in place of the paper's SolidWorks FE study",
-                }
-            ),
+            "Potential-energy stiffness instead of the paper's SolidWorks FE study (unless model.stiffness_method says finite_element); Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (docs/model.md §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (docs/model.md §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
         ),
         a(
             "simulation.seed",
@@ -322,7 +299,16 @@ fn assumptions(exp: &Experiment) -> Vec<Assumption> {
             &format::num(units::to_mm(exp.crack_path.path_length)),
             "CL = CLP × PL, the Table 2 convention (docs/model.md P21).",
         ),
-    ]
+    ];
+    // Shown where it is not the default, so that the shared appendix rows stay shared.
+    if m.stiffness_method == StiffnessMethod::FiniteElement {
+        rows.push(a(
+            "model.stiffness_method",
+            "finite_element",
+            "Single-tooth stiffness of the chain as the paper took it: 2-D finite-element K_i = F/δ_i (centre-line deflection) at AR = i/8, sixth-degree fit of K_i/K_max against AR, Hertz added as a constant; pinion and gear both by FE (docs/model.md §3.5).",
+        ));
+    }
+    rows
 }
 
 /// Validity remarks: the pair's model ranges (docs/model.md §8), beam-model limits of crack

@@ -1,15 +1,14 @@
-//! `stiffness_methods`: the mesh stiffness K_T over one pinion revolution by both single-tooth
+//! `stiffness_methods`: the levels of the mesh stiffness K_T over one pinion revolution by both single-tooth
 //! stiffness methods (potential energy, docs/model.md §2; finite elements fitted as paper
 //! Table 3, docs/model.md §3.5), healthy and with a crack on tooth #1, and a table of the K_T
 //! levels beside ISO 6336-1 method B and literature values quoted in the experiment file.
 
-use super::kind::{Built, Kind, Labels, Meta, figure, series, table};
+use super::kind::{Built, Kind, Labels, Meta, table};
 use crate::experiment::{InputError, ItemCheck};
 use crate::fe::tooth::{FeToothModel, MeshSettings};
-use crate::format;
 use crate::iso6336;
 use crate::params::CrackState;
-use crate::results::{Cell, FigureKind, SeriesStyle};
+use crate::results::Cell;
 use crate::study::data::{KT_SAMPLES, StudyData};
 use crate::study::error::StudyError;
 use crate::study::needs::Needs;
@@ -45,7 +44,6 @@ pub struct StiffnessMethods {
 pub struct Levels {
     method: &'static str,
     clp: f64,
-    samples: Vec<f64>,
     min: f64,
     mean: f64,
     max: f64,
@@ -61,13 +59,12 @@ fn levels(method: &'static str, clp: f64, mesh: &crate::stiffness::MeshStiffness
         min: samples.iter().copied().fold(f64::INFINITY, f64::min),
         max: samples.iter().copied().fold(f64::NEG_INFINITY, f64::max),
         mean: samples.iter().sum::<f64>() / KT_SAMPLES as f64,
-        samples,
     }
 }
 
 impl Kind for StiffnessMethods {
     const NAME: &'static str = "stiffness_methods";
-    const LABELS: Labels = Labels::Both;
+    const LABELS: Labels = Labels::Table;
     type Raw = Raw;
     /// Every (method, crack state), then the ISO 6336 K_T mean with and without C_M (N/m).
     type Data = (Vec<Levels>, [f64; 2]);
@@ -132,38 +129,6 @@ impl Kind for StiffnessMethods {
 
     fn build(&self, m: &Meta, _d: &StudyData, data: Self::Data) -> Result<Built, StudyError> {
         let (levels, iso) = data;
-        let mut f = figure(
-            m,
-            FigureKind::TimeSeries,
-            "Gear mesh stiffness over one pinion revolution by both single-tooth stiffness methods"
-                .into(),
-            "Rotation angle (deg)",
-            "Gear mesh stiffness (×10⁸ N/m)",
-        );
-        // Every 10th sample (0.1°) keeps the figure light; the levels use all of them.
-        let step = 10;
-        for l in &levels {
-            let (xs, ys): (Vec<f64>, Vec<f64>) = (0..KT_SAMPLES / step)
-                .map(|i| {
-                    let phi = 2.0 * PI * (i * step) as f64 / KT_SAMPLES as f64;
-                    (
-                        units::to_deg(phi),
-                        units::to_1e8_n_per_m(l.samples[i * step]),
-                    )
-                })
-                .unzip();
-            let style = if l.method == "potential energy" {
-                SeriesStyle::Dashed
-            } else {
-                SeriesStyle::Line
-            };
-            f.series.push(series(
-                format!("{}, CLP {} %", l.method, format::num(l.clp)),
-                style,
-                xs,
-                ys,
-            ));
-        }
         let mut t = table(
             m,
             "",
@@ -213,15 +178,12 @@ impl Kind for StiffnessMethods {
             ]);
         }
         t.notes.push(
-            "gearcrack rows are computed; the ISO rows from src/iso6336.rs (healthy pair, solid \
-             blanks); literature rows are values quoted in the experiment file from other \
-             codes' publications, not outputs of gearcrack. The FE rows use the centre-line FE \
-             K_i of pinion and gear at AR = i/8, their sixth-degree fits and the constant Hertz \
-             stiffness (docs/model.md §3.5)."
+            "Literature rows: quoted in the experiment file, not gearcrack outputs. FE: \
+             docs/model.md §3.5."
                 .into(),
         );
         Ok(Built {
-            figures: vec![f],
+            figures: vec![],
             tables: vec![t],
         })
     }
