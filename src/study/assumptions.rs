@@ -15,6 +15,14 @@ use crate::units;
 pub(super) fn assumptions(exp: &Experiment) -> Vec<Assumption> {
     let mut out = crack_and_stiffness(exp);
     out.extend(dynamics_and_signals(exp));
+    // Shown where it is not the default, so that the shared appendix rows stay shared.
+    if exp.model.stiffness_method == StiffnessMethod::FiniteElement {
+        out.push(a(
+            "model.stiffness_method",
+            "finite_element",
+            "Single-tooth stiffness of the chain as the paper took it: 2-D finite-element K_i = F/δ_i (centre-line deflection) at AR = i/8, sixth-degree fit of K_i/K_max against AR, Hertz added as a constant; pinion and gear both by FE (docs/model.md §3.5).",
+        ));
+    }
     out
 }
 
@@ -60,21 +68,6 @@ fn crack_and_stiffness(exp: &Experiment) -> Vec<Assumption> {
                 UncutSections::Healthy => "healthy",
             },
             "Model A on sections below the crack's lowest point: reduced as written in docs/model.md §3.2, or kept healthy (docs/model.md N3).",
-        ),
-        a(
-            "model.stiffness_method",
-            match m.stiffness_method {
-                StiffnessMethod::PotentialEnergy => "potential_energy",
-                StiffnessMethod::FiniteElement => "finite_element",
-            },
-            match m.stiffness_method {
-                StiffnessMethod::PotentialEnergy => {
-                    "Single-tooth stiffness of the mesh-stiffness chain by the potential-energy method: bending, shear, axial and fillet-foundation compliances (docs/model.md §2)."
-                }
-                StiffnessMethod::FiniteElement => {
-                    "Single-tooth stiffness of the chain as the paper took it: 2-D finite-element K_i = F/δ_i (centre-line deflection) at AR = i/8, sixth-degree fit of K_i/K_max against AR, Hertz added as a constant; pinion and gear both by FE (docs/model.md §3.5)."
-                }
-            },
         ),
         a(
             "model.elasticity",
@@ -150,15 +143,7 @@ fn dynamics_and_signals(exp: &Experiment) -> Vec<Assumption> {
         a(
             "fixed",
             "—",
-            &format!(
-                "{}; Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (docs/model.md §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (docs/model.md §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
-                match exp.model.stiffness_method {
-                    StiffnessMethod::PotentialEnergy =>
-                        "Potential-energy stiffness instead of the paper's SolidWorks FE study",
-                    StiffnessMethod::FiniteElement =>
-                        "Open 2-D FE stiffness in place of the paper's SolidWorks FE study",
-                }
-            ),
+            "Potential-energy stiffness instead of the paper's SolidWorks FE study (unless model.stiffness_method says finite_element); Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (docs/model.md §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (docs/model.md §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
         ),
         a(
             "simulation.seed",
