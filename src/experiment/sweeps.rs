@@ -342,11 +342,6 @@ fn crack_state(cx: &SweepCx, cracks: &[RawCrack], cf: &str) -> Result<CrackState
     Ok(state)
 }
 
-/// The most cases of one sweep (see docs/experiments.md, "Limits").
-pub const MAX_CASES_PER_SWEEP: usize = 10_000;
-/// The largest |x| of an explicit case: trend axes and polynomial fits stay finite.
-pub const MAX_ABS_X: f64 = 1e6;
-
 fn check_cases(ctx: &Locator, n: usize, field: &str) -> Result<(), InputError> {
     if n > MAX_CASES_PER_SWEEP {
         return Err(ctx.err(

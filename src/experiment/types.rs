@@ -172,3 +172,8 @@ pub struct Parameters {
     pub model: ModelOptions,
     pub analysis: AnalysisParams,
 }
+
+/// The most cases of one sweep (see docs/experiments.md, "Limits").
+pub const MAX_CASES_PER_SWEEP: usize = 10_000;
+/// The largest |x| of an explicit case: trend axes and polynomial fits stay finite.
+pub const MAX_ABS_X: f64 = 1e6;

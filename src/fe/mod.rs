@@ -10,6 +10,7 @@
 //! - [`tooth`]: the paper's problem: the whole gear with the bore fixed, a Hertzian pressure along
 //!   the line of action at the angle-ratio positions of paper Fig. 11, two deflection measures.
 
+mod domain;
 pub mod element;
 pub mod mesh;
 pub mod solve;

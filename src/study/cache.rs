@@ -9,8 +9,8 @@
 //! does not match, or whose payload does not parse, is counted as rejected and recomputed, never
 //! trusted. Entries are written atomically ([`crate::paths::write_file_atomically`]).
 
-use super::data::{CaseSummary, noise_case_key};
 use super::needs::Needs;
+use super::summary::{CaseSummary, noise_case_key};
 use crate::experiment::Experiment;
 use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
@@ -209,7 +209,7 @@ impl<'a> CaseKeys<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::study::data::SignalSummary;
+    use crate::study::summary::SignalSummary;
 
     fn summary() -> CaseSummary {
         let sig = SignalSummary {

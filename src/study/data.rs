@@ -8,18 +8,18 @@ use super::cache::{CaseCache, CaseKeys};
 use super::error::StudyError;
 use super::metric::{Metric, MetricSource, Quantity, ScalarMetric, SignalKind};
 use super::needs::Needs;
+pub use super::states::DistinctStates;
+pub use super::summary::{CaseSummary, SignalCase, SignalSummary, case_indicators, noise_case_key};
 use crate::contact::{self, ContactAnalysis, Fig5Cases, Fig5Study};
 use crate::dynamics;
-use crate::experiment::{Case, Experiment};
+use crate::experiment::Experiment;
 use crate::fe::tooth::{FeToothModel, MeshSettings};
-use crate::params::CrackState;
 use crate::params::StiffnessMethod;
 use crate::signal::indicators::{self, Indicators};
 use crate::signal::noise::{self, NoisyCase};
 use crate::signal::spectrum::{FftBuffers, MinProminence, Spectrum, SpectrumAnalyzer};
 use crate::stiffness::{FittedTeeth, MeshStiffness, PairTableCache, StiffnessModel};
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::f64::consts::PI;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -95,89 +95,6 @@ fn fe_fits(
         MeshSettings::converged(),
     );
     Ok(Some(fe.fitted_teeth(&lengths)?))
-}
-
-/// What the outputs and claims read of one signal (original or residual) of a case.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SignalSummary {
-    /// Table 5 indicators; None when undefined (e.g. a noiseless healthy residual is zero).
-    pub indicators: Option<Indicators>,
-    /// (amplitude, frequency) of the spectrum's largest bin in the analysis band; None when no
-    /// output or claim asks for spectra, or the band has no bins.
-    pub band_peak: Option<(f64, f64)>,
-    /// Shaft-order peaks counted in each band of [`Needs::peak_bands`], in that order.
-    pub peak_counts: Vec<usize>,
-}
-
-/// One case reduced to what the outputs and claims read: the simulation's scalars, the clean
-/// signal's level and, per signal, indicators and spectral peaks. Plain data (it is what shards
-/// and the cache store).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct CaseSummary {
-    /// Smallest and largest mesh force of the kept record (N).
-    pub mesh_force_min: f64,
-    pub mesh_force_max: f64,
-    /// F_m < 0 somewhere (docs/model.md P13).
-    pub contact_loss: bool,
-    /// RMS of the clean signal (m).
-    pub clean_rms: f64,
-    /// Half the peak-to-peak range of the clean signal (m).
-    pub clean_half_range: f64,
-    pub original: SignalSummary,
-    pub residual: SignalSummary,
-}
-
-impl CaseSummary {
-    pub fn signal(&self, s: SignalKind) -> &SignalSummary {
-        match s {
-            SignalKind::Original => &self.original,
-            SignalKind::Residual => &self.residual,
-        }
-    }
-}
-
-/// The full signals of a case a figure draws ([`Needs::kept`]).
-#[derive(Debug, Clone)]
-pub struct SignalCase {
-    /// The clean analysed signal y1 − mean(y1) (m).
-    pub clean: Arc<Vec<f64>>,
-    /// The noisy original and the paper's residual, with the seed and streams used.
-    pub noisy: NoisyCase,
-    /// Spectra of both signals, where the output asks for them.
-    pub spectrum_original: Option<Spectrum>,
-    pub spectrum_residual: Option<Spectrum>,
-}
-
-impl SignalCase {
-    pub fn signal(&self, s: SignalKind) -> &[f64] {
-        match s {
-            SignalKind::Original => &self.noisy.original,
-            SignalKind::Residual => &self.noisy.residual,
-        }
-    }
-
-    pub fn spectrum(&self, s: SignalKind) -> Result<&Spectrum, StudyError> {
-        match s {
-            SignalKind::Original => self.spectrum_original.as_ref(),
-            SignalKind::Residual => self.spectrum_residual.as_ref(),
-        }
-        .ok_or_else(|| StudyError::Internal("spectrum of a case not kept".into()))
-    }
-}
-
-/// The noise stream key of case `c` of sweep `s`: streams never repeat across sweeps.
-pub fn noise_case_key(sweep: usize, case: usize) -> u32 {
-    (sweep as u32) << 16 | case as u32
-}
-
-/// The indicators of a signal against its healthy reference; the healthy case uses its own RMS.
-pub fn case_indicators(x: &[f64], healthy: &[f64], is_reference: bool) -> Option<Indicators> {
-    if is_reference {
-        indicators::reference_indicators(x).ok()
-    } else {
-        let rms_h = indicators::rms(healthy).ok()?;
-        indicators::indicators(x, rms_h).ok()
-    }
 }
 
 /// Which distinct crack states a run computes: state `i` belongs to shard `i mod count`.
@@ -831,89 +748,6 @@ pub fn largest_drop(healthy: &StiffnessCase, st: &StiffnessCase) -> f64 {
         .fold(0.0, f64::max)
 }
 
-fn crack_key(c: &CrackState) -> Vec<u64> {
-    c.lengths.iter().map(|q| q.to_bits()).collect()
-}
-
-/// The distinct crack states of an experiment (bit-exact), in first-seen order.
-pub struct DistinctStates {
-    /// (sweep, case) of the first case with each distinct state.
-    pub first: Vec<(usize, usize)>,
-    /// `index[sweep][case]`: the distinct state of that case.
-    pub index: Vec<Vec<usize>>,
-}
-
-impl DistinctStates {
-    /// The distinct crack states (what the mesh stiffness depends on).
-    pub fn of(exp: &Experiment) -> Self {
-        Self::by(exp, |_, _, case| crack_key(&case.cracks))
-    }
-
-    /// The distinct simulations: the crack state and, for a grid case, its operating point
-    /// (operating parameters and sampling, bit-exact; the noise settings do not count). Outside
-    /// parameter grids the same states as [`Self::of`].
-    pub fn simulations(exp: &Experiment) -> Self {
-        Self::by(exp, |s, c, case| {
-            let mut key = crack_key(&case.cracks);
-            if case.params.is_some() {
-                let (o, m) = (exp.operating_of(s, c), exp.simulation_of(s, c));
-                key.extend(
-                    [
-                        o.input_torque,
-                        o.load_torque,
-                        o.shaft_frequency,
-                        o.friction_coefficient,
-                        o.bearing_stiffness,
-                        o.bearing_damping,
-                        o.mesh_damping,
-                        m.sample_rate,
-                        m.phase_offset,
-                    ]
-                    .map(f64::to_bits),
-                );
-                key.extend([m.revolutions, m.kept_revolutions].map(u64::from));
-            }
-            key
-        })
-    }
-
-    fn by(exp: &Experiment, key: impl Fn(usize, usize, &Case) -> Vec<u64>) -> Self {
-        let mut seen: HashMap<Vec<u64>, usize> = HashMap::new();
-        let mut first = Vec::new();
-        let index = exp
-            .sweeps
-            .iter()
-            .enumerate()
-            .map(|(s, sweep)| {
-                sweep
-                    .cases
-                    .iter()
-                    .enumerate()
-                    .map(|(c, case)| {
-                        let n = first.len();
-                        *seen.entry(key(s, c, case)).or_insert_with(|| {
-                            first.push((s, c));
-                            n
-                        })
-                    })
-                    .collect()
-            })
-            .collect();
-        Self { first, index }
-    }
-
-    /// `users()[i]`: every (sweep, case) with distinct state `i`, in sweep and case order.
-    pub fn users(&self) -> Vec<Vec<(usize, usize)>> {
-        let mut users = vec![Vec::new(); self.first.len()];
-        for (s, row) in self.index.iter().enumerate() {
-            for (c, &i) in row.iter().enumerate() {
-                users[i].push((s, c));
-            }
-        }
-        users
-    }
-}
-
 impl MetricSource for StudyData<'_> {
     fn value(&self, sweep: usize, case: usize, signal: SignalKind, metric: Metric) -> Option<f64> {
         match metric {
@@ -945,7 +779,8 @@ impl MetricSource for StudyData<'_> {
         m: Metric,
         q: Quantity,
     ) -> Option<Vec<f64>> {
-        self.noise_band.values(self, sw, c, s, m, q)
+        let kept = |case: usize| self.kept(sw, case).ok();
+        self.noise_band.values(self.exp, &kept, sw, c, s, m, q)
     }
 
     fn case_count(&self, sweep: usize) -> usize {

@@ -16,6 +16,8 @@ mod outputs;
 mod plan;
 mod preflight;
 mod shard;
+mod states;
+mod summary;
 
 pub use cache::{CacheError, CacheStats, CaseCache};
 pub use data::Shard;

@@ -8,8 +8,9 @@
 //! are new draws, as in the noise study of experiment 07. A sweep and signal are drawn on first
 //! use and kept.
 
-use super::data::{StudyData, case_indicators, noise_case_key};
 use super::metric::{Metric, Quantity, SignalKind};
+use super::summary::{SignalCase, case_indicators, noise_case_key};
+use crate::experiment::Experiment;
 use crate::signal::indicators::Indicators;
 use crate::signal::noise;
 use rayon::prelude::*;
@@ -37,9 +38,12 @@ impl NoiseBand {
 
     /// The metric of a case as quantity `q` (against the healthy case 0 of the same seed)
     /// under each seed; None for a metric that is not an indicator or a sweep without signals.
-    pub fn values(
+    /// `kept(c)` gives the full signals of case `c` of the sweep, where they were kept.
+    #[allow(clippy::too_many_arguments)]
+    pub fn values<'a>(
         &self,
-        d: &StudyData,
+        exp: &Experiment,
+        kept: &dyn Fn(usize) -> Option<&'a SignalCase>,
         sweep: usize,
         case: usize,
         signal: SignalKind,
@@ -57,7 +61,7 @@ impl NoiseBand {
             .draws
             .get(sweep)?
             .get(slot)?
-            .get_or_init(|| draw(d, sweep, signal))
+            .get_or_init(|| draw(exp, kept, sweep, signal))
             .as_ref()?;
         draws
             .iter()
@@ -75,11 +79,15 @@ impl NoiseBand {
 
 /// The indicators of every case of a sweep under each seed (the healthy case against its own
 /// RMS, the others against the healthy noisy signal of the same seed, as in the analysis).
-fn draw(d: &StudyData, sweep: usize, signal: SignalKind) -> Option<Draws> {
-    let exp = d.exp;
+fn draw<'a>(
+    exp: &Experiment,
+    kept: &dyn Fn(usize) -> Option<&'a SignalCase>,
+    sweep: usize,
+    signal: SignalKind,
+) -> Option<Draws> {
     // the claim kept the sweep's signals (its needs); a case without them gives no band
     let cases: Vec<_> = (0..exp.sweeps.get(sweep)?.cases.len())
-        .map(|c| d.kept(sweep, c).ok())
+        .map(kept)
         .collect::<Option<_>>()?;
     let healthy = cases.first()?.clean.clone();
     // `snr_db: .inf` means no noise, as in the analysis
