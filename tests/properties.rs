@@ -12,6 +12,11 @@
 use gearcrack::app::{self, RunOptions};
 use gearcrack::results::{ExperimentResult, Figure, FigureKind, Series, SeriesStyle, StudyResults};
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
+
+/// Every property runs on the same generated cases each time, so that a CI run is reproducible
+/// (a new seed explores new cases: change it on purpose, never per run).
+const FIXED_SEED: RngSeed = RngSeed::Fixed(0x6765_6172_6372_6163);
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -125,7 +130,7 @@ claims:
 static ACCEPTED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 48, failure_persistence: None, rng_seed: FIXED_SEED, ..ProptestConfig::default() })]
 
     #[test]
     fn check_accepts_what_run_computes(v in valid()) {
@@ -161,6 +166,7 @@ fn most_generated_experiments_are_valid() {
     let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig {
         cases: 8,
         failure_persistence: None,
+        rng_seed: FIXED_SEED,
         ..ProptestConfig::default()
     });
     let accepted = std::cell::Cell::new(0);
@@ -221,7 +227,7 @@ fn closed_form(z1: u32, z2: u32, m: f64, alpha: f64, ha: f64, x1: f64, x2: f64) 
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 96, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 96, failure_persistence: None, rng_seed: FIXED_SEED, ..ProptestConfig::default() })]
 
     #[test]
     fn contact_ratio_in_range_passes_the_search_and_matches_the_closed_form(
@@ -345,7 +351,7 @@ fn between<'a>(s: &'a str, open: &str, close: &str) -> Vec<&'a str> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 256, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 256, failure_persistence: None, rng_seed: FIXED_SEED, ..ProptestConfig::default() })]
 
     #[test]
     fn csv_cells_read_back_as_the_text_and_never_as_a_formula(
@@ -434,10 +440,15 @@ proptest! {
         // titles of at most 24 characters are never shortened): what is drawn is the text
         let drawn = |t: &str| -> String { t.chars().filter(|c| !c.is_whitespace() && !c.is_control()).collect() };
         let found: Vec<String> = between(&texts, "\u{e000}", "\u{e001}").into_iter().map(drawn).collect();
-        // (a legend entry of a blank name is left out)
-        for original in [&title, &name] {
+        // (a legend entry of a blank name is left out, and so is the only entry when each of its
+        // words is in the title already: the title says it)
+        let marked = |t: &str| format!("\u{e000}{t}\u{e001}").to_lowercase();
+        let said_by_title = marked(&name)
+            .split_whitespace()
+            .all(|w| marked(&title).contains(w));
+        for (original, may_be_left_out) in [(&title, false), (&name, said_by_title)] {
             prop_assert!(
-                drawn(original).is_empty() || found.contains(&drawn(original)),
+                drawn(original).is_empty() || may_be_left_out || found.contains(&drawn(original)),
                 "{original:?} not in the SVG text {found:?}: {svg}"
             );
         }
@@ -509,7 +520,7 @@ fn unescape_terminal(s: &str) -> String {
 
 proptest! {
     // each case runs the binary once
-    #![proptest_config(ProptestConfig { cases: 16, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 16, failure_persistence: None, rng_seed: FIXED_SEED, ..ProptestConfig::default() })]
 
     #[test]
     fn check_prints_the_title_without_control_characters(title in hostile_text().prop_filter("a title", |t| !t.trim().is_empty())) {
