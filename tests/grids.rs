@@ -1,25 +1,16 @@
 //! Parameter grids end to end: the cases a grid expands to, with their own operating
 //! parameters, and the physics responding to them (the mesh frequency follows the shaft speed).
 
+mod common;
+
 use gearcrack::experiment;
 use gearcrack::results::Figure;
 use gearcrack::study;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-/// Writes `body` next to a copy of the paper's base file and loads it through the study
-/// (with the preflight).
+/// Loads `body` (as `grid.yaml`, beside the paper's base file) through the study.
 fn load(dir: &Path, body: &str) -> experiment::Experiment {
-    let base = dir.join("base");
-    std::fs::create_dir_all(&base).unwrap();
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    std::fs::copy(
-        root.join("experiments/base/paper.yaml"),
-        base.join("paper.yaml"),
-    )
-    .unwrap();
-    let p = dir.join("grid.yaml");
-    std::fs::write(&p, body).unwrap();
-    study::load_all(&[p]).unwrap().remove(0)
+    common::load(dir, "grid.yaml", body).unwrap()
 }
 
 const GRID: &str = "title: grid

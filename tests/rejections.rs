@@ -2,9 +2,10 @@
 //! snippet, the field path the error must name, the line (marked `# <-` in the snippet) and a
 //! fragment of the message. The CLI tests keep a few end-to-end cases for the exit codes.
 
-use gearcrack::experiment::InputError;
+mod common;
+
+use common::load;
 use gearcrack::study;
-use std::path::{Path, PathBuf};
 
 /// An experiment with two sweeps (`clp`: CLP 0, 45 on tooth #1; `s2`: scenario 2 with three
 /// cracked teeth) and a crack-case table, plus the given sections.
@@ -26,20 +27,6 @@ fn output(o: &str) -> String {
 }
 fn claim(c: &str) -> String {
     doc("", "", "", c)
-}
-
-fn load(dir: &Path, name: &str, body: &str) -> Result<(), InputError> {
-    let base = dir.join("base");
-    std::fs::create_dir_all(&base).unwrap();
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    std::fs::copy(
-        root.join("experiments/base/paper.yaml"),
-        base.join("paper.yaml"),
-    )
-    .unwrap();
-    let p = dir.join(name);
-    std::fs::write(&p, body).unwrap();
-    study::load_all(&[p]).map(|_| ())
 }
 
 /// A 2 × 2 grid `g` over the shaft frequency and the CLP.
@@ -1407,7 +1394,7 @@ fn every_rejection_names_field_line_and_reason() {
             .map(|k| k + 1);
         let name = format!("case{i}.yaml");
         let got = match load(dir.path(), &name, &yaml) {
-            Ok(()) => {
+            Ok(_) => {
                 failures.push(format!("{what}: accepted"));
                 continue;
             }
