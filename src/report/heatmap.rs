@@ -3,26 +3,20 @@
 //! of the figure is one row of cells (its name the row's y value, its x the column values, its
 //! y the cell values; NaN: no value). Nothing is computed here but the colour scale.
 
+use super::plot::text::{CHAR_EM, DESC_PX, FONT, TICK_PX, TITLE_PX, text_width};
 use crate::format;
 use crate::results::Figure;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::FontTransform;
 use plotters::style::colors::colormaps::ViridisRGB;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-const FONT: &str = "sans-serif";
-const TITLE_PX: u32 = 20;
-const TICK_PX: u32 = 15;
-const DESC_PX: u32 = 17;
 const CELL_PX: u32 = 13;
-/// A generous estimate of the advance of one character, in font sizes (as in `plot.rs`).
-const CHAR_EM: f64 = 0.62;
 /// Grey of a cell without a value.
 const EMPTY: RGBColor = RGBColor(220, 220, 220);
 
-fn text_width(text: &str, px: u32) -> f64 {
-    text.chars().count() as f64 * CHAR_EM * px as f64 / 1.24
-}
+type Root<'a, 'b> = DrawingArea<SVGBackend<'b>, Shift>;
 
 /// A number for a tick or a cell: four significant digits at most.
 fn label(v: f64) -> String {
@@ -42,127 +36,157 @@ pub fn render(fig: &Figure, width: u32, height: u32) -> Result<String, String> {
     ))
 }
 
-fn draw(fig: &Figure, w: u32, h: u32) -> Result<String, String> {
-    let rows = &fig.series;
-    let xs: &[f64] = rows.first().map(|s| &s.x[..]).unwrap_or(&[]);
-    let (nx, ny) = (xs.len().max(1), rows.len().max(1));
-    let values = rows
-        .iter()
-        .flat_map(|s| s.y.iter().copied())
-        .filter(|v| v.is_finite());
-    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-        (a.min(v), b.max(v))
-    });
-    let (lo, hi) = if lo.is_finite() { (lo, hi) } else { (0.0, 1.0) };
-    let colour = |v: f64| {
+/// The layout of one map: colour scale, title size, plot box and cell size.
+struct Map<'f> {
+    fig: &'f Figure,
+    h: u32,
+    lo: f64,
+    hi: f64,
+    title_px: u32,
+    /// Plot box: left, right, top, bottom (px).
+    x0: i32,
+    x1: i32,
+    y0: i32,
+    y1: i32,
+    /// Cell width and height (px).
+    cw: f64,
+    ch: f64,
+    bar_labels: [String; 2],
+}
+
+fn text(
+    root: &Root,
+    s: &str,
+    px: u32,
+    at: (i32, i32),
+    pos: Pos,
+    c: &RGBColor,
+) -> Result<(), String> {
+    root.draw(&Text::new(
+        s.to_string(),
+        at,
+        (FONT, px).into_font().color(c).pos(pos),
+    ))
+    .map_err(|e| e.to_string())
+}
+
+fn rect(root: &Root, corners: [(i32, i32); 2], style: ShapeStyle) -> Result<(), String> {
+    root.draw(&Rectangle::new(corners, style))
+        .map_err(|e| e.to_string())
+}
+
+impl<'f> Map<'f> {
+    fn new(fig: &'f Figure, w: u32, h: u32) -> Map<'f> {
+        let rows = &fig.series;
+        let nx = rows.first().map_or(0, |s| s.x.len()).max(1);
+        let ny = rows.len().max(1);
+        let values = rows
+            .iter()
+            .flat_map(|s| s.y.iter().copied())
+            .filter(|v| v.is_finite());
+        let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+        let (lo, hi) = if lo.is_finite() { (lo, hi) } else { (0.0, 1.0) };
+        let widest_y = rows
+            .iter()
+            .map(|s| text_width(&s.name, TICK_PX))
+            .fold(0.0, f64::max);
+        let bar_labels = [label(lo), label(hi)];
+        let widest_bar = bar_labels
+            .iter()
+            .map(|t| text_width(t, TICK_PX))
+            .fold(0.0, f64::max);
+        let title_px = {
+            let fit = (w as f64 - 40.0) / text_width(&fig.title, 1);
+            (fit.floor() as u32).clamp(10, TITLE_PX)
+        };
+        let x0 = (14 + DESC_PX + 14) as i32 + widest_y as i32 + 10;
+        let x1 = w as i32 - 40 - 24 - widest_bar as i32;
+        let y0 = 20 + (title_px as f64 * 1.3) as i32 + 10;
+        let y1 = h as i32 - (TICK_PX as i32 + 14 + DESC_PX as i32 + 20);
+        let (cw, ch) = ((x1 - x0) as f64 / nx as f64, (y1 - y0) as f64 / ny as f64);
+        Map {
+            fig,
+            h,
+            lo,
+            hi,
+            title_px,
+            x0,
+            x1,
+            y0,
+            y1,
+            cw,
+            ch,
+            bar_labels,
+        }
+    }
+
+    fn colour(&self, v: f64) -> RGBColor {
         if !v.is_finite() {
             EMPTY
-        } else if hi > lo {
-            ViridisRGB::get_color_normalized(v, lo, hi)
+        } else if self.hi > self.lo {
+            ViridisRGB::get_color_normalized(v, self.lo, self.hi)
         } else {
             ViridisRGB::get_color(0.5)
         }
-    };
-    let y_ticks: Vec<String> = rows.iter().map(|s| s.name.clone()).collect();
-    let widest_y = y_ticks
-        .iter()
-        .map(|t| text_width(t, TICK_PX))
-        .fold(0.0, f64::max);
-    let bar_labels = [label(lo), label(hi)];
-    let widest_bar = bar_labels
-        .iter()
-        .map(|t| text_width(t, TICK_PX))
-        .fold(0.0, f64::max);
-    let title_px = {
-        let fit = (w as f64 - 40.0) / text_width(&fig.title, 1);
-        (fit.floor() as u32).clamp(10, TITLE_PX)
-    };
-    let x0 = (14 + DESC_PX + 14) as i32 + widest_y as i32 + 10;
-    let x1 = w as i32 - 40 - 24 - widest_bar as i32;
-    let y0 = 20 + (title_px as f64 * 1.3) as i32 + 10;
-    let y1 = h as i32 - (TICK_PX as i32 + 14 + DESC_PX as i32 + 20);
-    let (cw, ch) = ((x1 - x0) as f64 / nx as f64, (y1 - y0) as f64 / ny as f64);
-    let mut buf = String::new();
-    {
-        let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
-        let err = |e: DrawingAreaErrorKind<_>| e.to_string();
-        root.fill(&WHITE).map_err(err)?;
+    }
+
+    /// The cells, row 0 at the bottom, each value printed in its cell when it fits.
+    fn draw_cells(&self, root: &Root) -> Result<(), String> {
+        let (cw, ch) = (self.cw, self.ch);
         let centre = Pos::new(HPos::Center, VPos::Center);
-        let text = |s: &str, px: u32, at: (i32, i32), pos: Pos, c: &RGBColor| {
-            root.draw(&Text::new(
-                s.to_string(),
-                at,
-                (FONT, px).into_font().color(c).pos(pos),
-            ))
-        };
-        text(
-            &fig.title,
-            title_px,
-            (w as i32 / 2, 20),
-            Pos::new(HPos::Center, VPos::Top),
-            &BLACK,
-        )
-        .map_err(err)?;
-        // the cells, row 0 at the bottom
         let cell_text = cw >= 8.0 * CELL_PX as f64 * CHAR_EM && ch >= 1.6 * CELL_PX as f64;
-        for (j, row) in rows.iter().enumerate() {
-            let top = y1 as f64 - (j + 1) as f64 * ch;
+        for (j, row) in self.fig.series.iter().enumerate() {
+            let top = self.y1 as f64 - (j + 1) as f64 * ch;
             for (i, &v) in row.y.iter().enumerate() {
-                let left = x0 as f64 + i as f64 * cw;
-                let c = colour(v);
-                root.draw(&Rectangle::new(
-                    [
-                        (left.round() as i32, top.round() as i32),
-                        ((left + cw).round() as i32, (top + ch).round() as i32),
-                    ],
-                    c.filled(),
-                ))
-                .map_err(err)?;
+                let left = self.x0 as f64 + i as f64 * cw;
+                let c = self.colour(v);
+                let corners = [
+                    (left.round() as i32, top.round() as i32),
+                    ((left + cw).round() as i32, (top + ch).round() as i32),
+                ];
+                rect(root, corners, c.filled())?;
                 if cell_text {
                     let RGBColor(r, g, b) = c;
                     let light = 0.299 * r as f64 + 0.587 * g as f64 + 0.114 * b as f64 > 140.0;
                     let ink = if light { BLACK } else { WHITE };
                     let at = ((left + 0.5 * cw) as i32, (top + 0.5 * ch) as i32);
-                    text(&label(v), CELL_PX, at, centre, &ink).map_err(err)?;
+                    text(root, &label(v), CELL_PX, at, centre, &ink)?;
                 }
             }
         }
-        root.draw(&Rectangle::new([(x0, y0), (x1, y1)], BLACK.stroke_width(1)))
-            .map_err(err)?;
-        // column and row ticks at the cell centres; as many as fit
+        let frame = [(self.x0, self.y0), (self.x1, self.y1)];
+        rect(root, frame, BLACK.stroke_width(1))
+    }
+
+    /// Column and row ticks at the cell centres (as many as fit) and the axis names.
+    fn draw_ticks(&self, root: &Root) -> Result<(), String> {
+        let (x0, x1, y0, y1) = (self.x0, self.x1, self.y0, self.y1);
+        let xs: &[f64] = self.fig.series.first().map(|s| &s.x[..]).unwrap_or(&[]);
         let x_step = {
             let widest = xs
                 .iter()
                 .map(|&v| text_width(&label(v), TICK_PX))
                 .fold(0.0, f64::max);
-            ((widest + 12.0) / cw).ceil().max(1.0) as usize
+            ((widest + 12.0) / self.cw).ceil().max(1.0) as usize
         };
+        let below = Pos::new(HPos::Center, VPos::Top);
         for (i, &v) in xs.iter().enumerate().step_by(x_step) {
-            let at = ((x0 as f64 + (i as f64 + 0.5) * cw) as i32, y1 + 6);
-            text(
-                &label(v),
-                TICK_PX,
-                at,
-                Pos::new(HPos::Center, VPos::Top),
-                &BLACK,
-            )
-            .map_err(err)?;
+            let at = ((x0 as f64 + (i as f64 + 0.5) * self.cw) as i32, y1 + 6);
+            text(root, &label(v), TICK_PX, at, below, &BLACK)?;
         }
-        let y_step = ((TICK_PX as f64 * 1.4) / ch).ceil().max(1.0) as usize;
-        for (j, t) in y_ticks.iter().enumerate().step_by(y_step) {
-            let at = (x0 - 8, (y1 as f64 - (j as f64 + 0.5) * ch) as i32);
-            text(t, TICK_PX, at, Pos::new(HPos::Right, VPos::Center), &BLACK).map_err(err)?;
+        let y_step = ((TICK_PX as f64 * 1.4) / self.ch).ceil().max(1.0) as usize;
+        let right = Pos::new(HPos::Right, VPos::Center);
+        for (j, s) in self.fig.series.iter().enumerate().step_by(y_step) {
+            let at = (x0 - 8, (y1 as f64 - (j as f64 + 0.5) * self.ch) as i32);
+            text(root, &s.name, TICK_PX, at, right, &BLACK)?;
         }
-        text(
-            &fig.x_label,
-            DESC_PX,
-            ((x0 + x1) / 2, h as i32 - 14),
-            Pos::new(HPos::Center, VPos::Bottom),
-            &BLACK,
-        )
-        .map_err(err)?;
+        let at = ((x0 + x1) / 2, self.h as i32 - 14);
+        let pos = Pos::new(HPos::Center, VPos::Bottom);
+        text(root, &self.fig.x_label, DESC_PX, at, pos, &BLACK)?;
         root.draw(&Text::new(
-            fig.y_label.clone(),
+            self.fig.y_label.clone(),
             (14, (y0 + y1) / 2),
             (FONT, DESC_PX)
                 .into_font()
@@ -170,28 +194,60 @@ fn draw(fig: &Figure, w: u32, h: u32) -> Result<String, String> {
                 .color(&BLACK)
                 .pos(Pos::new(HPos::Center, VPos::Top)),
         ))
-        .map_err(err)?;
-        // the colour bar: low at the bottom, high at the top
-        let (bx0, bx1) = (x1 + 16, x1 + 16 + 16);
+        .map_err(|e| e.to_string())
+    }
+
+    /// The colour bar right of the map: low at the bottom, high at the top.
+    fn draw_bar(&self, root: &Root) -> Result<(), String> {
+        let (y0, y1) = (self.y0, self.y1);
+        let (bx0, bx1) = (self.x1 + 16, self.x1 + 16 + 16);
         let steps = 24;
         for k in 0..steps {
             let t0 = y1 as f64 - (k + 1) as f64 * (y1 - y0) as f64 / steps as f64;
             let t1 = y1 as f64 - k as f64 * (y1 - y0) as f64 / steps as f64;
-            let v = lo + (hi - lo) * (k as f64 + 0.5) / steps as f64;
-            root.draw(&Rectangle::new(
-                [(bx0, t0.floor() as i32), (bx1, t1.ceil() as i32)],
-                colour(v).filled(),
-            ))
-            .map_err(err)?;
+            let v = self.lo + (self.hi - self.lo) * (k as f64 + 0.5) / steps as f64;
+            let corners = [(bx0, t0.floor() as i32), (bx1, t1.ceil() as i32)];
+            rect(root, corners, self.colour(v).filled())?;
         }
-        root.draw(&Rectangle::new(
-            [(bx0, y0), (bx1, y1)],
-            BLACK.stroke_width(1),
-        ))
-        .map_err(err)?;
+        rect(root, [(bx0, y0), (bx1, y1)], BLACK.stroke_width(1))?;
         let left = Pos::new(HPos::Left, VPos::Center);
-        text(&bar_labels[1], TICK_PX, (bx1 + 6, y0 + 6), left, &BLACK).map_err(err)?;
-        text(&bar_labels[0], TICK_PX, (bx1 + 6, y1 - 6), left, &BLACK).map_err(err)?;
+        text(
+            root,
+            &self.bar_labels[1],
+            TICK_PX,
+            (bx1 + 6, y0 + 6),
+            left,
+            &BLACK,
+        )?;
+        text(
+            root,
+            &self.bar_labels[0],
+            TICK_PX,
+            (bx1 + 6, y1 - 6),
+            left,
+            &BLACK,
+        )
+    }
+}
+
+fn draw(fig: &Figure, w: u32, h: u32) -> Result<String, String> {
+    let map = Map::new(fig, w, h);
+    let mut buf = String::new();
+    {
+        let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let top = Pos::new(HPos::Center, VPos::Top);
+        text(
+            &root,
+            &fig.title,
+            map.title_px,
+            (w as i32 / 2, 20),
+            top,
+            &BLACK,
+        )?;
+        map.draw_cells(&root)?;
+        map.draw_ticks(&root)?;
+        map.draw_bar(&root)?;
         root.present().map_err(|e| e.to_string())?;
     }
     let body = buf.split_once(">\n").map(|(_, b)| b).unwrap_or("");

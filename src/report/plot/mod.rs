@@ -21,28 +21,16 @@ mod compact;
 mod inset;
 mod legend;
 mod series;
+pub(super) mod text;
 
 use axes::*;
 use inset::INSET_H;
 use legend::*;
 use series::*;
+use text::*;
 
 const WIDTH: u32 = 960;
 const HEIGHT: u32 = 540;
-const FONT: &str = "sans-serif";
-/// Title and subtitle font sizes (px) and the widths they may take.
-const TITLE_PX: u32 = 20;
-const SUBTITLE_PX: u32 = 15;
-const LEGEND_PX: u32 = 14;
-const TICK_PX: u32 = 15;
-const DESC_PX: u32 = 17;
-/// A generous estimate of the advance of one character of DejaVu Sans, in font sizes.
-const CHAR_EM: f64 = 0.62;
-
-/// The width (px) `text` takes at font size `px` (plotters writes font sizes divided by 1.24).
-fn text_width(text: &str, px: u32) -> f64 {
-    text.chars().count() as f64 * CHAR_EM * px as f64 / 1.24
-}
 /// How many x and y tick labels plotters may place.
 const X_TICKS: usize = 10;
 const Y_TICKS: usize = 8;
@@ -180,6 +168,93 @@ fn num_attr(v: f64) -> String {
     format!("{v}")
 }
 
+/// The y range drawn (in axis units: decimal logarithms on a log axis): the figure's own, or
+/// the range shared by its family padded by 5 % (from zero for a spectrum, with head room for
+/// point labels).
+fn y_range(fig: &Figure, place: Placement, log_y: bool) -> [f64; 2] {
+    let (_, y) = ranges(fig);
+    let y = match place.y_range {
+        Some([lo, hi]) if fig.y_range.is_none() => {
+            let mut r = [lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo)];
+            if fig.kind == FigureKind::Spectrum && lo >= 0.0 {
+                r[0] = 0.0;
+            }
+            if !fig.annotations.is_empty() {
+                let rows = fig.annotations.len().min(4) as f64;
+                r[1] += (0.045 * rows + 0.02) * (r[1] - r[0]);
+            }
+            r
+        }
+        _ => y,
+    };
+    if log_y {
+        span(
+            fig.series
+                .iter()
+                .flat_map(|s| s.y.iter().map(|v| v.log10())),
+            0.05,
+        )
+    } else {
+        y
+    }
+}
+
+/// The legend's rows: every series drawn, a coinciding one named as dashed on the other; the
+/// only entry is left out when each of its words is in the title already (the title says it).
+fn legend_of(
+    fig: &Figure,
+    looks: &[Look],
+    coincide: &[Option<usize>],
+    width: u32,
+) -> Vec<Vec<Entry>> {
+    let named: Vec<Series> = fig
+        .series
+        .iter()
+        .zip(coincide)
+        .map(|(s, c)| match c {
+            Some(i) => Series {
+                name: format!("{} (dashed: on {})", s.name, fig.series[*i].name),
+                ..s.clone()
+            },
+            None => s.clone(),
+        })
+        .collect();
+    let mut entries = legend_entries(&named, looks);
+    let title_lc = fig.title.to_lowercase();
+    if let [only] = entries.as_slice()
+        && only
+            .name
+            .to_lowercase()
+            .split_whitespace()
+            .all(|w| title_lc.contains(w))
+    {
+        entries.clear();
+    }
+    legend_rows(entries, width as f64 - 40.0)
+}
+
+/// Equal scales on both axes of a drawing: the plot takes the data's aspect ratio, between a
+/// fifth of its width and a fixed height; the ranges widen to keep the scales equal. Returns
+/// the ranges and the height of the chart body.
+fn equal_scales(
+    mut x: [f64; 2],
+    mut y: [f64; 2],
+    w: u32,
+    y_label_area: u32,
+) -> ([f64; 2], [f64; 2], u32) {
+    let plot_w = (w - y_label_area - 14 - 20) as f64;
+    let plot_h = (plot_w * (y[1] - y[0]) / (x[1] - x[0])).clamp(0.2 * plot_w, 620.0);
+    let widen = |r: &mut [f64; 2], span: f64| {
+        if span > r[1] - r[0] {
+            let c = 0.5 * (r[0] + r[1]);
+            *r = [c - 0.5 * span, c + 0.5 * span];
+        }
+    };
+    widen(&mut x, (y[1] - y[0]) * plot_w / plot_h);
+    widen(&mut y, (x[1] - x[0]) * plot_h / plot_w);
+    (x, y, plot_h as u32 + 56 + 8)
+}
+
 /// The layout of one figure: canvas, title, legend rows, plot box and axis ranges.
 struct Frame {
     w: u32,
@@ -211,33 +286,9 @@ struct Frame {
 
 impl Frame {
     fn new(fig: &Figure, place: Placement) -> Frame {
-        let (x, y) = ranges(fig);
-        let y = match place.y_range {
-            Some([lo, hi]) if fig.y_range.is_none() => {
-                let mut r = [lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo)];
-                if fig.kind == FigureKind::Spectrum && lo >= 0.0 {
-                    r[0] = 0.0;
-                }
-                if !fig.annotations.is_empty() {
-                    let rows = fig.annotations.len().min(4) as f64;
-                    r[1] += (0.045 * rows + 0.02) * (r[1] - r[0]);
-                }
-                r
-            }
-            _ => y,
-        };
-        let width = place.width;
         let log_y = wants_log_axis(fig);
-        let y = if log_y {
-            span(
-                fig.series
-                    .iter()
-                    .flat_map(|s| s.y.iter().map(|v| v.log10())),
-                0.05,
-            )
-        } else {
-            y
-        };
+        let y = y_range(fig, place, log_y);
+        let width = place.width;
         let looks = looks(&fig.series);
         let (title, mut subtitle) = short_title(&fig.title, width);
         if let Some(zoom) = zoom_note(fig) {
@@ -248,30 +299,7 @@ impl Frame {
             };
         }
         let coincide = coinciding(fig, y, log_y);
-        let named: Vec<Series> = fig
-            .series
-            .iter()
-            .zip(&coincide)
-            .map(|(s, c)| match c {
-                Some(i) => Series {
-                    name: format!("{} (dashed: on {})", s.name, fig.series[*i].name),
-                    ..s.clone()
-                },
-                None => s.clone(),
-            })
-            .collect();
-        let mut entries = legend_entries(&named, &looks);
-        let title_lc = fig.title.to_lowercase();
-        if let [only] = entries.as_slice()
-            && only
-                .name
-                .to_lowercase()
-                .split_whitespace()
-                .all(|w| title_lc.contains(w))
-        {
-            entries.clear();
-        }
-        let legend = legend_rows(entries, width as f64 - 40.0);
+        let legend = legend_of(fig, &looks, &coincide, width);
         let head = 12
             + (TITLE_PX as f64 * 1.3) as u32
             + if subtitle.is_empty() {
@@ -288,23 +316,11 @@ impl Frame {
             .fold(0.0, f64::max);
         let y_label_area = widest as u32 + 14 + DESC_PX + 14;
         let w = width;
-        let (mut x, mut y) = (x, y);
-        let body_h = if fig.kind == FigureKind::Drawing {
-            // equal scales on both axes: the plot takes the data's aspect ratio, between a
-            // fifth of its width and a fixed height; the ranges widen to keep the scales equal
-            let plot_w = (w - y_label_area - 14 - 20) as f64;
-            let plot_h = (plot_w * (y[1] - y[0]) / (x[1] - x[0])).clamp(0.2 * plot_w, 620.0);
-            let widen = |r: &mut [f64; 2], span: f64| {
-                if span > r[1] - r[0] {
-                    let c = 0.5 * (r[0] + r[1]);
-                    *r = [c - 0.5 * span, c + 0.5 * span];
-                }
-            };
-            widen(&mut x, (y[1] - y[0]) * plot_w / plot_h);
-            widen(&mut y, (x[1] - x[0]) * plot_h / plot_w);
-            plot_h as u32 + 56 + 8
+        let (x, _) = ranges(fig);
+        let (x, y, body_h) = if fig.kind == FigureKind::Drawing {
+            equal_scales(x, y, w, y_label_area)
         } else {
-            place.height - 60
+            (x, y, place.height - 60)
         };
         let inset = fig
             .highlight
