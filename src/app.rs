@@ -107,6 +107,8 @@ pub struct RunSummary {
     pub figures: usize,
     pub tables: usize,
     pub claims_agree: usize,
+    /// Claims that differ only by steps inside the noise band (the scorecard's "within noise").
+    pub claims_within_noise: usize,
     pub claims_differ: usize,
     pub seconds: f64,
     /// Cases analysed in this run (the rest came from the cache), of `cases` in all.
@@ -269,6 +271,7 @@ pub fn run(files: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError>
                 figures: 0,
                 tables: 0,
                 claims_agree: 0,
+                claims_within_noise: 0,
                 claims_differ: 0,
                 seconds: start.elapsed().as_secs_f64(),
                 cases_computed: computed,
@@ -337,17 +340,21 @@ fn summary_of(
     cases: usize,
     cache: Option<study::CacheStats>,
 ) -> RunSummary {
-    let claims = results.experiments.iter().flat_map(|e| &e.claims);
-    let agree = claims
-        .clone()
-        .filter(|c| c.verdict == Verdict::Agrees)
-        .count();
+    let count = |v: Verdict| {
+        results
+            .experiments
+            .iter()
+            .flat_map(|e| &e.claims)
+            .filter(|c| c.verdict == v)
+            .count()
+    };
     RunSummary {
         experiments: results.experiments.len(),
         figures: results.experiments.iter().map(|e| e.figures.len()).sum(),
         tables: results.experiments.iter().map(|e| e.tables.len()).sum(),
-        claims_agree: agree,
-        claims_differ: claims.count() - agree,
+        claims_agree: count(Verdict::Agrees),
+        claims_within_noise: count(Verdict::WithinNoise),
+        claims_differ: count(Verdict::Differs),
         seconds: start.elapsed().as_secs_f64(),
         cases_computed,
         cases,
@@ -629,4 +636,64 @@ pub fn merge(dirs: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError
         print_timings(&timings, Duration::ZERO, t_write.elapsed(), start.elapsed());
     }
     Ok(summary_of(&results, start, 0, 0, None))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::results::{Claim, ExperimentResult};
+
+    fn claim(id: &str, verdict: Verdict) -> Claim {
+        Claim {
+            id: id.into(),
+            statement: format!("claim {id}"),
+            paper_figure: None,
+            paper_value: "rises".into(),
+            observed: "rises".into(),
+            verdict,
+            number: None,
+        }
+    }
+
+    #[test]
+    fn the_summary_counts_within_noise_apart_as_the_scorecard_does() {
+        let claims = vec![
+            claim("a", Verdict::Agrees),
+            claim("b", Verdict::WithinNoise),
+            claim("c", Verdict::WithinNoise),
+            claim("d", Verdict::Differs),
+            claim("e", Verdict::Agrees),
+        ];
+        let results = StudyResults {
+            stiffness_methods: None,
+            experiments: vec![ExperimentResult {
+                id: "e".into(),
+                title: "t".into(),
+                description: String::new(),
+                source: "experiments/e.yaml".into(),
+                parameters: Vec::new(),
+                assumptions: Vec::new(),
+                flags: Vec::new(),
+                figures: Vec::new(),
+                tables: Vec::new(),
+                claims,
+            }],
+        };
+        let s = summary_of(&results, Instant::now(), 0, 0, None);
+        assert_eq!(
+            (s.claims_agree, s.claims_within_noise, s.claims_differ),
+            (2, 2, 1)
+        );
+        // the page's headline counts the same claims the same way
+        let meta = RunMeta {
+            version: "0".into(),
+            commit: None,
+            run_seconds: 0.0,
+        };
+        let html = report::html::render(&results, &[Vec::new()], &meta).unwrap();
+        assert!(
+            html.contains("2 of 5 reproduce, 2 within noise"),
+            "headline not found"
+        );
+    }
 }

@@ -229,12 +229,13 @@ fn print_summary(s: &app::RunSummary, out: &std::path::Path) {
         );
     }
     println!(
-        "report written to {}: {} experiments, {} figures, {} tables; claims: {} agree, {} differ ({:.2} s)",
+        "report written to {}: {} experiments, {} figures, {} tables; claims: {} agree, {} within noise, {} differ ({:.2} s)",
         printable(&out.join("index.html").display().to_string()),
         s.experiments,
         s.figures,
         s.tables,
         s.claims_agree,
+        s.claims_within_noise,
         s.claims_differ,
         s.seconds
     );

@@ -424,6 +424,12 @@ fn report_reads_a_directory_and_prints_timings() {
         .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stderr(&o).contains("stage timings"));
+    // the summary counts the three verdicts of the scorecard apart
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains("claims: 0 agree, 0 within noise, 0 differ"),
+        "{stdout}"
+    );
     assert!(out.join("figures/one/a.svg").is_file());
     // an empty directory is an input error
     let empty = dir.path().join("empty");
