@@ -137,10 +137,72 @@ pub(super) fn grid_cases(
     raw: &RawParams,
 ) -> Result<GridSweep, InputError> {
     let f = format!("{f}.{}", how.key());
+    let params = check_axes(ctx, &f, how, axes, pair)?;
+    let lengths: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
+    check_count(ctx, &f, how, &lengths)?;
+    let mut points = OperatingPoints {
+        ctx,
+        f: &f,
+        params: &params,
+        op_axes: (0..axes.len())
+            .filter(|&j| !is_crack(axes[j].parameter.as_str()))
+            .collect(),
+        base_op: raw.operating.clone().unwrap_or_default(),
+        base_sim: raw.simulation.clone().unwrap_or_default(),
+        pair,
+        converted: HashMap::new(),
+    };
+    let mut healthy_at: HashMap<Vec<u64>, usize> = HashMap::new();
+    let mut cases = Vec::new();
+    for (k, idx) in expand(&lengths, how).into_iter().enumerate() {
+        let coords: Vec<f64> = idx
+            .iter()
+            .enumerate()
+            .map(|(j, &i)| axes[j].values[i])
+            .collect();
+        let cracks = crack_state(&params, &coords, pair, path_length);
+        let label = params
+            .iter()
+            .zip(&coords)
+            .map(|(p, &v)| p.short.replace("{}", &short_num(v)))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let (key, params_of) = points.of(k, &idx, &coords, &label)?;
+        if cracks.is_healthy() {
+            healthy_at.entry(key.clone()).or_insert(k);
+        }
+        let case = Case {
+            label,
+            x: coords[0],
+            cracks,
+            reference: 0,
+            params: params_of,
+            coords,
+        };
+        cases.push((key, case));
+    }
+    let out = with_references(ctx, &f, cases, &healthy_at)?;
+    Ok((
+        sweep_label(how, &params),
+        params[0].label.to_string(),
+        out,
+        output_axes(axes, &params),
+    ))
+}
+
+/// Checks every axis of a grid (a parameter a grid can vary, each once, a non-empty list of
+/// valid values, zipped lists of one length) and returns the parameters of the axes.
+fn check_axes(
+    ctx: &Locator,
+    f: &str,
+    how: Combine,
+    axes: &[RawAxis],
+    pair: &PairParams,
+) -> Result<Vec<GridParameter>, InputError> {
     let names: Vec<&str> = GRID_PARAMETERS.iter().map(|p| p.name).collect();
     if axes.is_empty() {
         return Err(ctx.err(
-            &f,
+            f,
             format!("the {} has no axes", how.key()),
             Some("e.g. `- {parameter: operating.shaft_frequency_hz, values: [10, 20, 30]}`".into()),
         ));
@@ -196,103 +258,120 @@ pub(super) fn grid_cases(
             ));
         }
     }
-    let lengths: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
-    let count = case_count(&lengths, how).filter(|&n| n <= MAX_CASES_PER_SWEEP);
-    let Some(_) = count else {
-        let sizes: Vec<String> = lengths.iter().map(|l| l.to_string()).collect();
-        return Err(ctx.err(
-            &f,
-            format!(
-                "the grid's {} = {} cases are more than the {MAX_CASES_PER_SWEEP} a sweep may have",
-                sizes.join(" × "),
-                case_count(&lengths, how)
-                    .map(|n| n.to_string())
-                    .unwrap_or_else(|| "more than 2^64".into())
-            ),
-            Some("use fewer values, or split the grid into several sweeps".into()),
-        ));
-    };
-    let op_axes: Vec<usize> = (0..axes.len())
-        .filter(|&j| !is_crack(axes[j].parameter.as_str()))
-        .collect();
-    let base_op = raw.operating.clone().unwrap_or_default();
-    let base_sim = raw.simulation.clone().unwrap_or_default();
-    // keyed by the values (bit-exact) of the case's operating and simulation axes
-    let mut converted: HashMap<Vec<u64>, Arc<CaseParams>> = HashMap::new();
-    let mut healthy_at: HashMap<Vec<u64>, usize> = HashMap::new();
-    let mut cases = Vec::new();
-    for (k, idx) in expand(&lengths, how).into_iter().enumerate() {
-        let coords: Vec<f64> = idx
-            .iter()
-            .enumerate()
-            .map(|(j, &i)| axes[j].values[i])
-            .collect();
-        let value = |name: &str| {
-            params
-                .iter()
-                .position(|p| p.name == name)
-                .map(|j| coords[j])
-        };
-        let tooth = value(TOOTH).map(|t| t as u32).unwrap_or(1);
-        let clp = value(CLP).unwrap_or(0.0);
-        let mut cracks = CrackState::healthy(pair.pinion.teeth);
-        cracks.lengths[(tooth - 1) as usize] = units::percent(clp) * path_length;
-        let label = params
-            .iter()
-            .zip(&coords)
-            .map(|(p, &v)| p.short.replace("{}", &short_num(v)))
-            .collect::<Vec<_>>()
-            .join(", ");
-        let key: Vec<u64> = op_axes.iter().map(|&j| coords[j].to_bits()).collect();
-        let params_of = if op_axes.is_empty() {
-            None
-        } else if let Some(p) = converted.get(&key) {
-            Some(p.clone())
-        } else {
-            let (mut o, mut s) = (base_op.clone(), base_sim.clone());
-            for &j in &op_axes {
-                set(&mut o, &mut s, params[j].name, coords[j]);
-            }
-            let relocate = |e: InputError| {
-                let field = e.field.clone().unwrap_or_default();
-                let j = op_axes
-                    .iter()
-                    .copied()
-                    .find(|&j| params[j].name == field)
-                    .unwrap_or(op_axes[0]);
-                ctx.err(
-                    &format!("{f}[{j}].values[{}]", idx[j]),
-                    format!("grid case {k} ({label}): `{field}`: {}", e.message),
-                    e.hint.clone(),
-                )
-            };
-            let operating = convert_operating(ctx, o, pair).map_err(relocate)?;
-            let simulation = convert_simulation(ctx, s, &operating).map_err(relocate)?;
-            let p = Arc::new(CaseParams {
-                operating,
-                simulation,
-            });
-            converted.insert(key.clone(), p.clone());
-            Some(p)
-        };
-        if cracks.is_healthy() {
-            healthy_at.entry(key.clone()).or_insert(k);
-        }
-        cases.push((
-            key,
-            Case {
-                label,
-                x: coords[0],
-                cracks,
-                reference: 0,
-                params: params_of,
-                coords,
-            },
-        ));
+    Ok(params)
+}
+
+/// Refuses a grid of more than [`MAX_CASES_PER_SWEEP`] cases (or an overflowing product).
+fn check_count(ctx: &Locator, f: &str, how: Combine, lengths: &[usize]) -> Result<(), InputError> {
+    if case_count(lengths, how).is_some_and(|n| n <= MAX_CASES_PER_SWEEP) {
+        return Ok(());
     }
+    let sizes: Vec<String> = lengths.iter().map(|l| l.to_string()).collect();
+    Err(ctx.err(
+        f,
+        format!(
+            "the grid's {} = {} cases are more than the {MAX_CASES_PER_SWEEP} a sweep may have",
+            sizes.join(" × "),
+            case_count(lengths, how)
+                .map(|n| n.to_string())
+                .unwrap_or_else(|| "more than 2^64".into())
+        ),
+        Some("use fewer values, or split the grid into several sweeps".into()),
+    ))
+}
+
+/// The crack state of a case at `coords`: its CLP on its tooth (tooth #1, CLP 0 by default).
+fn crack_state(
+    params: &[GridParameter],
+    coords: &[f64],
+    pair: &PairParams,
+    path_length: f64,
+) -> CrackState {
+    let value = |name: &str| {
+        params
+            .iter()
+            .position(|p| p.name == name)
+            .map(|j| coords[j])
+    };
+    let tooth = value(TOOTH).map(|t| t as u32).unwrap_or(1);
+    let clp = value(CLP).unwrap_or(0.0);
+    let mut cracks = CrackState::healthy(pair.pinion.teeth);
+    cracks.lengths[(tooth - 1) as usize] = units::percent(clp) * path_length;
+    cracks
+}
+
+/// The operating points of a grid: each distinct combination of its operating and simulation
+/// values, converted and checked once.
+struct OperatingPoints<'a> {
+    ctx: &'a Locator,
+    f: &'a str,
+    params: &'a [GridParameter],
+    /// The axes that are not crack parameters.
+    op_axes: Vec<usize>,
+    base_op: RawOperating,
+    base_sim: RawSimulation,
+    pair: &'a PairParams,
+    /// Keyed by the values (bit-exact) of the case's operating and simulation axes.
+    converted: HashMap<Vec<u64>, Arc<CaseParams>>,
+}
+
+impl OperatingPoints<'_> {
+    /// The key of case `k` (value indices `idx`, values `coords`) and its parameters (None when
+    /// the grid varies no operating or simulation parameter).
+    fn of(
+        &mut self,
+        k: usize,
+        idx: &[usize],
+        coords: &[f64],
+        label: &str,
+    ) -> Result<(Vec<u64>, Option<Arc<CaseParams>>), InputError> {
+        let key: Vec<u64> = self.op_axes.iter().map(|&j| coords[j].to_bits()).collect();
+        if self.op_axes.is_empty() {
+            return Ok((key, None));
+        }
+        if let Some(p) = self.converted.get(&key) {
+            return Ok((key, Some(p.clone())));
+        }
+        let (mut o, mut s) = (self.base_op.clone(), self.base_sim.clone());
+        for &j in &self.op_axes {
+            set(&mut o, &mut s, self.params[j].name, coords[j]);
+        }
+        let relocate = |e: InputError| {
+            let field = e.field.clone().unwrap_or_default();
+            let j = self
+                .op_axes
+                .iter()
+                .copied()
+                .find(|&j| self.params[j].name == field)
+                .unwrap_or(self.op_axes[0]);
+            self.ctx.err(
+                &format!("{}[{j}].values[{}]", self.f, idx[j]),
+                format!("grid case {k} ({label}): `{field}`: {}", e.message),
+                e.hint.clone(),
+            )
+        };
+        let operating = convert_operating(self.ctx, o, self.pair).map_err(relocate)?;
+        let simulation = convert_simulation(self.ctx, s, &operating).map_err(relocate)?;
+        let p = Arc::new(CaseParams {
+            operating,
+            simulation,
+        });
+        self.converted.insert(key.clone(), p.clone());
+        Ok((key, Some(p)))
+    }
+}
+
+/// The cases with their references: case 0 healthy, and every case referenced to the first
+/// healthy case at its operating point (`healthy_at`, keyed as the cases).
+fn with_references(
+    ctx: &Locator,
+    f: &str,
+    cases: Vec<(Vec<u64>, Case)>,
+    healthy_at: &HashMap<Vec<u64>, usize>,
+) -> Result<Vec<Case>, InputError> {
     if !cases[0].1.cracks.is_healthy() {
         return Err(ctx.err(
-            &f,
+            f,
             format!(
                 "the first case ({}) is cracked: case 0 must be healthy, the reference of the sweep",
                 cases[0].1.label
@@ -304,7 +383,7 @@ pub(super) fn grid_cases(
     for (k, (key, mut case)) in cases.into_iter().enumerate() {
         case.reference = *healthy_at.get(&key).ok_or_else(|| {
             ctx.err(
-                &f,
+                f,
                 format!(
                     "case {k} ({}) has no healthy case at the same operating point, the reference of its residual",
                     case.label
@@ -314,9 +393,13 @@ pub(super) fn grid_cases(
         })?;
         out.push(case);
     }
-    let out_axes: Vec<Axis> = axes
-        .iter()
-        .zip(&params)
+    Ok(out)
+}
+
+/// The axes of the sweep: each parameter's name, label and distinct values in order.
+fn output_axes(axes: &[RawAxis], params: &[GridParameter]) -> Vec<Axis> {
+    axes.iter()
+        .zip(params)
         .map(|(a, p)| {
             let mut values: Vec<f64> = Vec::new();
             for &v in &a.values {
@@ -330,8 +413,12 @@ pub(super) fn grid_cases(
                 values,
             }
         })
-        .collect();
-    let label = format!(
+        .collect()
+}
+
+/// "Grid: Shaft frequency (Hz) × CLP (%)", the sweep's default label.
+fn sweep_label(how: Combine, params: &[GridParameter]) -> String {
+    format!(
         "{}: {}",
         if how == Combine::Product {
             "Grid"
@@ -343,8 +430,7 @@ pub(super) fn grid_cases(
             .map(|p| p.label.to_string())
             .collect::<Vec<_>>()
             .join(" × ")
-    );
-    Ok((label, params[0].label.to_string(), out, out_axes))
+    )
 }
 
 /// The checks of one value that do not come from the parameter sections: finite numbers, the
