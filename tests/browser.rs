@@ -1,7 +1,8 @@
 //! A real browser renders the report: headless Chromium loads the whole study's `index.html` at
 //! a 1280 px desktop width and a small script measures the page as laid out (no horizontal
 //! scroll, no SVG text cut off by its view box, no legend over a data point, no number wrapped
-//! in its cell, no internal label such as "spec" or a YAML key in the text) and writes the
+//! in its cell, no internal label such as "spec" or a YAML key in the text, one definitions
+//! table) and writes the
 //! results into the DOM, which `--dump-dom` reads back. A
 //! screenshot must show a drawn page (ink and the palette's plot colours).
 //! Under CI (`.ci/run` installs Chromium) a missing browser is a failure; elsewhere the test
@@ -17,7 +18,12 @@ const MEASURE: &str = r#"<script>
 (function () {
   var r = { scrollWidth: document.documentElement.scrollWidth, innerWidth: window.innerWidth,
             figures: 0, texts: 0, legends: 0, points: 0, numbers: 0,
-            clipped: [], covered: [], wrapped: [], jargon: [] };
+            clipped: [], covered: [], wrapped: [], jargon: [],
+            definitionTables: document.querySelectorAll('table.definitions').length,
+            definitionHeads: 0 };
+  document.querySelectorAll('th').forEach(function (th) {
+    if (th.textContent.trim() === 'Definition') r.definitionHeads++;
+  });
   function inside(p, b) { return p.x > b.left && p.x < b.right && p.y > b.top && p.y < b.bottom; }
   document.querySelectorAll('svg.fig').forEach(function (svg, i) {
     r.figures++;
@@ -187,6 +193,13 @@ fn chromium_lays_out_the_whole_report_at_desktop_width() {
     assert!(n("figures") >= 40.0, "inline figures measured: {m}");
     assert!(n("texts") > 1000.0 && n("numbers") > 500.0, "{m}");
     assert!(n("legends") > 10.0 && n("points") > 10_000.0, "{m}");
+    // one definitions table for every indicator (paper Table 5 and the condition indicators)
+    assert_eq!(n("definitionTables"), 1.0, "definitions tables: {m}");
+    assert_eq!(
+        n("definitionHeads"),
+        1.0,
+        "tables with a Definition column: {m}"
+    );
     for (key, what) in [
         ("clipped", "SVG texts cut off by their view box"),
         ("covered", "data points under a legend"),

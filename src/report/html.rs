@@ -4,7 +4,9 @@
 //! Arrangement is decided here, never numbers: a table whose id extends a figure's id is
 //! printed under that figure ("values behind Figure 3.7"); a table identical to one printed
 //! earlier becomes a link to it; parameters and assumptions shared by every experiment go to
-//! one appendix and each section lists only what it changes.
+//! one appendix and each section lists only what it changes; the definitions of the indicators
+//! (paper Table 5 and the condition indicators) are one table of that appendix, which the
+//! sections using them link to.
 
 use crate::format;
 use crate::paths;
@@ -15,9 +17,11 @@ use minijinja::{Environment, Value};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
+mod definitions;
 mod params;
 mod scorecard;
 
+use definitions::{DefinitionRow, definitions, is_definitions, uses_definitions};
 use params::*;
 use scorecard::*;
 
@@ -48,6 +52,9 @@ struct PageView {
     experiments: Vec<ExperimentView>,
     shared_parameters: Vec<RowView>,
     shared_assumptions: Vec<RowView>,
+    /// The one table of indicator definitions (appendix).
+    definitions: Vec<DefinitionRow>,
+    definitions_anchor: &'static str,
     /// With a stiffness-method override: the two methods and, per claim, both verdicts.
     methods: Option<[String; 2]>,
     method_rows: Vec<[String; 4]>,
@@ -94,6 +101,8 @@ struct ExperimentView {
     conclusions_score: String,
     assumptions: Vec<RowView>,
     parameters: Vec<RowView>,
+    /// The section shows indicators defined in the appendix's definitions table.
+    uses_definitions: bool,
 }
 
 #[derive(Serialize)]
@@ -292,6 +301,7 @@ fn experiment_view(
     e: &ExperimentResult,
     svgs: &[String],
     shared: (&[RowView], &[RowView]),
+    defs: &[DefinitionRow],
     printed: &mut Printed,
 ) -> ExperimentView {
     let grid = super::in_panel_grid(&e.figures);
@@ -316,13 +326,16 @@ fn experiment_view(
     let mut tables = Vec::new();
     for (k, t) in e.tables.iter().enumerate() {
         let label = format!("Table {n}.{}", k + 1);
-        match owner_figure(e, &t.id) {
-            Some(fi) => {
-                let fig_label = figures[fi].label.clone();
-                let view = table_view(e, t, label, Some(&fig_label), printed);
-                figures[fi].tables.push(view);
-            }
-            None => tables.push(table_view(e, t, label, None, printed)),
+        let owner = owner_figure(e, &t.id);
+        let view = if is_definitions(t) {
+            definitions_link(e, t, label)
+        } else {
+            let fig_label = owner.map(|fi| figures[fi].label.clone());
+            table_view(e, t, label, fig_label.as_deref(), printed)
+        };
+        match owner {
+            Some(fi) => figures[fi].tables.push(view),
+            None => tables.push(view),
         }
     }
     let figure_href = |paper: &Option<String>| -> Option<String> {
@@ -379,6 +392,24 @@ fn experiment_view(
             .into_iter()
             .filter(|r| !shared_params.contains(r))
             .collect(),
+        uses_definitions: uses_definitions(e, defs),
+    }
+}
+
+/// In place of a definitions table: a link to the page's one definitions table.
+fn definitions_link(e: &ExperimentResult, t: &Table, label: String) -> TableView {
+    TableView {
+        anchor: table_anchor(e, &t.id),
+        label,
+        title: t.title.clone(),
+        paper: None,
+        columns: Vec::new(),
+        rows: Vec::new(),
+        notes: Vec::new(),
+        same_as: Some(NavItem {
+            anchor: definitions::ANCHOR.into(),
+            label: "the definitions table of the appendix".into(),
+        }),
     }
 }
 
@@ -489,6 +520,7 @@ pub fn render(
     } else {
         (Vec::new(), Vec::new())
     };
+    let defs = definitions(results);
     let mut printed = Printed::new();
     let experiments: Vec<ExperimentView> = results
         .experiments
@@ -501,6 +533,7 @@ pub fn render(
                 e,
                 s,
                 (&shared_parameters, &shared_assumptions),
+                &defs,
                 &mut printed,
             )
         })
@@ -526,6 +559,8 @@ pub fn render(
         experiments,
         shared_parameters,
         shared_assumptions,
+        definitions: defs,
+        definitions_anchor: definitions::ANCHOR,
         methods: results.stiffness_methods.as_ref().map(|m| m.methods.clone()),
         method_rows: results
             .stiffness_methods
