@@ -147,3 +147,88 @@ fn the_mesh_frequency_peak_follows_the_shaft_speed() {
         assert_eq!(cell(k, 3), map.series[k / 3].y[k % 3]);
     }
 }
+
+/// The grid of [`GRID`] with trends, a K_T table and claims relative to the healthy case: at
+/// 40 Hz the healthy reference is case 3, not case 0.
+const REFERENCES: &str = "title: grid references
+base: base/paper.yaml
+simulation: {snr_db: .inf}
+sweeps:
+  - id: g
+    grid:
+      - {parameter: operating.shaft_frequency_hz, values: [20, 40]}
+      - {parameter: crack.clp_percent, values: [0, 15, 30]}
+outputs:
+  - {kind: spectral_peak_trend, id: peaks, sweeps: [g], signal: original, quantity: normalised, x: crack.clp_percent, series: operating.shaft_frequency_hz, fit_degree: 1}
+  - {kind: indicator_trend, id: rms, sweep: g, signal: original, quantity: percent_change, indicators: [rms], series: operating.shaft_frequency_hz}
+  - {kind: stiffness_summary, id: kt, sweeps: [g]}
+claims:
+  - {kind: versus_healthy, id: above, statement: s, sweep: g, signal: original, metrics: [rms], cases: [3], relation: greater}
+  - {kind: versus_healthy, id: below, statement: s, sweep: g, signal: original, metrics: [rms], cases: [3], relation: less}
+";
+
+fn number(c: &gearcrack::results::Cell) -> f64 {
+    match c {
+        gearcrack::results::Cell::Number(v) => *v,
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn every_series_is_relative_to_the_healthy_case_at_its_own_operating_point() {
+    let dir = tempfile::tempdir().unwrap();
+    let exp = load(dir.path(), REFERENCES);
+    let (r, _) = study::run(&exp, &|| {}).unwrap();
+    let table = |id: &str| r.tables.iter().find(|t| t.id == id).unwrap();
+    let reference = |k: usize| 3 * (k / 3);
+
+    // spectral_peak_trend: one line per speed along the CLP, each divided by its own healthy peak
+    let peaks = r.figures.iter().find(|f| f.id == "peaks").unwrap();
+    let lines: Vec<_> = peaks.series.iter().filter(|s| !s.name.contains("fit")).collect();
+    assert_eq!(lines.len(), 2);
+    assert_eq!(lines[1].name, "Shaft frequency 40 Hz");
+    assert_eq!(peaks.x_label, "CLP (%)");
+    let t = table("peaks-values");
+    // Sweep, Case, x (the CLP), the series axis (the speed), amplitude, frequency, normalised
+    assert_eq!(t.columns[3], "Shaft frequency (Hz)");
+    let amp: Vec<f64> = t.rows.iter().map(|row| number(&row[4])).collect();
+    for (k, row) in t.rows.iter().enumerate() {
+        assert_eq!(number(&row[2]), [0.0, 15.0, 30.0][k % 3]);
+        assert_eq!(number(&row[3]), [20.0, 40.0][k / 3]);
+        let want = amp[k] / amp[reference(k)];
+        assert!((number(&row[6]) - want).abs() < 1e-12, "case {k}");
+        assert_eq!(lines[k / 3].y[k % 3], number(&row[6]), "case {k}");
+    }
+    assert_eq!(lines[1].y[0], 1.0);
+    // case 0 is not the 40 Hz cases' healthy case: its peak differs
+    assert!((amp[0] / amp[3] - 1.0).abs() > 1e-3, "{amp:?}");
+    let fits = table("peaks-fit");
+    assert_eq!(fits.rows.len(), 2);
+
+    // indicator_trend: percentage change of the RMS against the same references
+    let t = table("rms-values");
+    let rms: Vec<f64> = t.rows.iter().map(|row| number(&row[3])).collect();
+    for (k, row) in t.rows.iter().enumerate() {
+        let want = 100.0 * (rms[k] - rms[reference(k)]) / rms[reference(k)];
+        assert!((number(&row[4]) - want).abs() < 1e-9, "case {k}");
+    }
+    assert!((rms[0] / rms[3] - 1.0).abs() > 1e-3, "{rms:?}");
+
+    // versus_healthy: the healthy case 3 is neither above nor below itself
+    for id in ["above", "below"] {
+        let c = r.claims.iter().find(|c| c.id == id).unwrap();
+        assert_eq!(c.verdict, gearcrack::results::Verdict::Differs, "{}", c.observed);
+    }
+
+    // stiffness_summary: no drop at a healthy case, a drop at the cracked ones
+    let t = table("kt");
+    for (k, row) in t.rows.iter().enumerate() {
+        let drop = number(&row[7]);
+        if k % 3 == 0 {
+            assert_eq!(drop, 0.0, "case {k}");
+            assert_eq!(number(&row[6]), 0.0, "case {k}");
+        } else {
+            assert!(drop > 0.0, "case {k}");
+        }
+    }
+}

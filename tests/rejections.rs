@@ -514,6 +514,45 @@ fn cases() -> Vec<(&'static str, String, &'static str, &'static str)> {
             "give `series: operating.shaft_frequency_hz`",
         ),
         (
+            "spectral peak trend x: not an axis of every sweep",
+            doc(
+                "",
+                GRID,
+                &format!(
+                    "  - {{kind: spectral_peak_trend, id: p, sweeps: [g, clp], signal: residual, quantity: value, x: crack.clp_percent, series: operating.shaft_frequency_hz}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].series",
+            "is not a parameter grid",
+        ),
+        (
+            "spectral peak trend x: other axes would mix into one line",
+            doc(
+                "",
+                GRID,
+                &format!(
+                    "  - {{kind: spectral_peak_trend, id: p, sweeps: [g], signal: residual, quantity: value, x: crack.clp_percent}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].x",
+            "give `series: operating.shaft_frequency_hz`",
+        ),
+        (
+            "spectral peak trend: a fit of more degrees than a line's points",
+            doc(
+                "",
+                GRID,
+                &format!(
+                    "  - {{kind: spectral_peak_trend, id: p, sweeps: [g], signal: residual, quantity: value, series: operating.shaft_frequency_hz, fit_degree: 2}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].fit_degree",
+            "needs more than 2 cases per line",
+        ),
+        (
             "noise sensitivity over a grid of operating points",
             doc(
                 "",

@@ -766,7 +766,8 @@ impl MetricSource for StudyData<'_> {
             Metric::KtMax => Some(self.stiffness.get(sweep)?.get(case)?.curve().max),
             Metric::KtMaxDrop => {
                 let row = self.stiffness.get(sweep)?;
-                Some(largest_drop(row.first()?, row.get(case)?))
+                let healthy = row.get(self.reference(sweep, case))?;
+                Some(largest_drop(healthy, row.get(case)?))
             }
         }
     }

@@ -36,7 +36,8 @@ impl NoiseBand {
         }
     }
 
-    /// The metric of a case as quantity `q` (against the healthy case 0 of the same seed)
+    /// The metric of a case as quantity `q` (against the case's healthy reference under the
+    /// same seed: case 0, or in a parameter grid the healthy case at its operating point)
     /// under each seed; None for a metric that is not an indicator or a sweep without signals.
     /// `kept(c)` gives the full signals of case `c` of the sweep, where they were kept.
     #[allow(clippy::too_many_arguments)]
@@ -63,13 +64,14 @@ impl NoiseBand {
             .get(slot)?
             .get_or_init(|| draw(exp, kept, sweep, signal))
             .as_ref()?;
+        let reference = exp.sweeps.get(sweep)?.cases.get(case)?.reference;
         draws
             .iter()
             .map(|cases| {
                 let v = ind.get(cases.get(case)?.as_ref()?);
                 let healthy = match q {
                     Quantity::Value => None,
-                    _ => Some(ind.get(cases.first()?.as_ref()?)),
+                    _ => Some(ind.get(cases.get(reference)?.as_ref()?)),
                 };
                 q.apply(v, healthy)
             })
@@ -77,8 +79,9 @@ impl NoiseBand {
     }
 }
 
-/// The indicators of every case of a sweep under each seed (the healthy case against its own
-/// RMS, the others against the healthy noisy signal of the same seed, as in the analysis).
+/// The indicators of every case of a sweep under each seed (a healthy reference against its own
+/// RMS, the others against the noisy signal of their reference under the same seed, as in the
+/// analysis). Seed k adds k to each case's own seed; each case draws at its own SNR.
 fn draw<'a>(
     exp: &Experiment,
     kept: &dyn Fn(usize) -> Option<&'a SignalCase>,
@@ -86,40 +89,45 @@ fn draw<'a>(
     signal: SignalKind,
 ) -> Option<Draws> {
     // the claim kept the sweep's signals (its needs); a case without them gives no band
-    let cases: Vec<_> = (0..exp.sweeps.get(sweep)?.cases.len())
-        .map(kept)
-        .collect::<Option<_>>()?;
-    let healthy = cases.first()?.clean.clone();
+    let sw = exp.sweeps.get(sweep)?;
+    let cases: Vec<_> = (0..sw.cases.len()).map(kept).collect::<Option<_>>()?;
+    let reference = |c: usize| sw.cases[c].reference;
     // `snr_db: .inf` means no noise, as in the analysis
-    let snr = match exp.simulation.snr_db {
+    let snr = |c: usize| match exp.simulation_of(sweep, c).snr_db {
         f64::INFINITY => f64::MAX,
         snr => snr,
     };
     (0..SEEDS)
         .into_par_iter()
         .map(|k| {
-            let seed = exp.simulation.seed.wrapping_add(k);
             let noisy: Vec<Vec<f64>> = cases
                 .iter()
                 .enumerate()
                 .map(|(c, sc)| {
-                    let n =
-                        noise::noisy_case(&sc.clean, &healthy, snr, seed, noise_case_key(sweep, c))
-                            .ok()?;
+                    let seed = exp.simulation_of(sweep, c).seed.wrapping_add(k);
+                    let healthy = &cases.get(reference(c))?.clean;
+                    let n = noise::noisy_case(
+                        &sc.clean,
+                        healthy,
+                        snr(c),
+                        seed,
+                        noise_case_key(sweep, c),
+                    )
+                    .ok()?;
                     Some(match signal {
                         SignalKind::Original => n.original,
                         SignalKind::Residual => n.residual,
                     })
                 })
                 .collect::<Option<_>>()?;
-            let h = noisy.first()?;
-            Some(
-                noisy
-                    .iter()
-                    .enumerate()
-                    .map(|(c, x)| case_indicators(x, h, c == 0))
-                    .collect(),
-            )
+            noisy
+                .iter()
+                .enumerate()
+                .map(|(c, x)| {
+                    let r = reference(c);
+                    Some(case_indicators(x, noisy.get(r)?, c == r))
+                })
+                .collect()
         })
         .collect()
 }

@@ -7,6 +7,7 @@ use super::peak_count::PeakCount;
 use super::ranking::{Aggregate, Rank, Ranking};
 use super::rise_then_fall::RiseThenFall;
 use super::scalar::{Bound, Scalar};
+use super::kind::Relation;
 use super::values::Values;
 use super::*;
 use crate::signal::indicators::Indicator;
@@ -260,4 +261,64 @@ fn a_trend_failing_only_inside_the_noise_band_is_within_noise() {
         evaluate(&spec(mono(vec![KU], Direction::Increasing)), &Noisy(1.0)).verdict,
         Verdict::Agrees
     );
+}
+
+/// A 2 × 2 grid: operating points A (cases 0, 1) and B (cases 2, 3), healthy cases 0 and 2.
+/// Case 3 is above case 0 but below its own healthy case 2.
+struct Grid;
+
+impl MetricSource for Grid {
+    fn value(&self, _s: usize, c: usize, _sig: SignalKind, m: Metric) -> Option<f64> {
+        (m == KU).then(|| [3.0, 4.0, 10.0, 5.0][c])
+    }
+    fn case_count(&self, _s: usize) -> usize {
+        4
+    }
+    fn x(&self, _s: usize, c: usize) -> f64 {
+        (c % 2) as f64
+    }
+    fn reference(&self, _s: usize, c: usize) -> usize {
+        2 * (c / 2)
+    }
+    fn sweep_id(&self, _s: usize) -> &str {
+        "g"
+    }
+    fn cracked_teeth(&self, _s: usize, c: usize) -> usize {
+        c % 2
+    }
+    fn peak_count(&self, _s: usize, _c: usize, _sig: SignalKind, _b: [f64; 2]) -> Option<usize> {
+        None
+    }
+    fn scalar(&self, _m: ScalarMetric) -> Option<f64> {
+        None
+    }
+}
+
+#[test]
+fn versus_healthy_takes_each_cases_own_healthy_reference() {
+    let vs = |cases: Vec<usize>, relation| {
+        evaluate(
+            &spec(Check::VersusHealthy(versus_healthy::VersusHealthy {
+                sweep: 0,
+                signal: R,
+                metrics: vec![KU],
+                cases,
+                relation,
+            })),
+            &Grid,
+        )
+    };
+    // against case 0 (KU 3) case 3 (KU 5) would be above; against its own case 2 (KU 10) it is below
+    assert_eq!(vs(vec![1, 3], Relation::Greater).verdict, Verdict::Differs);
+    assert_eq!(vs(vec![3], Relation::Less).verdict, Verdict::Agrees);
+    let c = vs(vec![1, 3], Relation::Less);
+    assert_eq!(c.verdict, Verdict::Differs);
+    assert!(c.observed.contains("healthy [3, 10]"), "{}", c.observed);
+    // one reference: one healthy value, as outside grids
+    assert!(vs(vec![3], Relation::Less).observed.contains("healthy 10,"));
+    // the quantity transform divides by the same reference
+    let q = |c, q| Grid.quantity(0, c, R, KU, q);
+    assert_eq!(q(3, Quantity::PercentChange), Some(-50.0));
+    assert_eq!(q(1, Quantity::Normalised), Some(4.0 / 3.0));
+    assert_eq!(q(2, Quantity::Normalised), Some(1.0));
 }

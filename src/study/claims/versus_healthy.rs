@@ -1,4 +1,5 @@
-//! `versus_healthy`: metrics at some cases relative to the healthy case 0.
+//! `versus_healthy`: metrics at some cases relative to their healthy reference (case 0 of the
+//! sweep; in a parameter grid, the healthy case at each case's operating point).
 
 use super::kind::{ClaimKind, Head, Parsed, Relation, list, need_metrics, signal, words_list};
 use crate::experiment::{InputError, ItemCheck};
@@ -57,19 +58,23 @@ impl ClaimKind for VersusHealthy {
         let mut ok = true;
         let mut parts = Vec::new();
         for &m in &self.metrics {
-            let h = src.value(self.sweep, 0, self.signal, m)?;
-            let vals: Vec<f64> = self
-                .cases
-                .iter()
-                .map(|&c| src.value(self.sweep, c, self.signal, m))
-                .collect::<Option<_>>()?;
-            for &v in &vals {
+            let (mut hs, mut vals) = (Vec::new(), Vec::new());
+            for &c in &self.cases {
+                let r = src.reference(self.sweep, c);
+                hs.push(src.value(self.sweep, r, self.signal, m)?);
+                vals.push(src.value(self.sweep, c, self.signal, m)?);
+            }
+            for (&v, &h) in vals.iter().zip(&hs) {
                 ok &= self.relation.holds(v, h);
             }
+            // one healthy value when every case shares its reference (always outside grids)
+            let healthy = match hs.first() {
+                Some(h) if hs.iter().all(|x| x.to_bits() == h.to_bits()) => format::sig(*h, 3),
+                _ => format!("[{}]", list(&hs)),
+            };
             parts.push(format!(
-                "{}: healthy {}, cases {:?}: {}",
+                "{}: healthy {healthy}, cases {:?}: {}",
                 m.label(),
-                format::sig(h, 3),
                 self.cases,
                 list(&vals)
             ));

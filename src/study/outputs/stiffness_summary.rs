@@ -1,4 +1,5 @@
-//! `stiffness_summary`: K_T statistics of every case of some sweeps.
+//! `stiffness_summary`: K_T statistics of every case of some sweeps, against each case's
+//! healthy reference.
 
 use super::kind::{Built, Kind, Labels, Meta, table};
 use crate::experiment::{InputError, ItemCheck};
@@ -42,8 +43,11 @@ impl Kind for StiffnessSummary {
             .sweeps
             .iter()
             .map(|&s| {
-                let row = &d.stiffness[s];
-                row.iter().map(|st| largest_drop(&row[0], st)).collect()
+                let (row, cases) = (&d.stiffness[s], &d.exp.sweeps[s].cases);
+                row.iter()
+                    .zip(cases)
+                    .map(|(st, case)| largest_drop(&row[case.reference], st))
+                    .collect()
             })
             .collect())
     }
@@ -66,8 +70,9 @@ impl Kind for StiffnessSummary {
             ],
         );
         for (&s, drops) in self.sweeps.iter().zip(&drops) {
-            let healthy = &d.stiffness[s][0];
             for (c, case) in exp.sweeps[s].cases.iter().enumerate() {
+                // the healthy case at the case's operating point (case 0 outside grids)
+                let healthy = &d.stiffness[s][case.reference];
                 let st = &d.stiffness[s][c];
                 let drop = drops[c];
                 t.rows.push(vec![
