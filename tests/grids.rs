@@ -184,7 +184,11 @@ fn every_series_is_relative_to_the_healthy_case_at_its_own_operating_point() {
 
     // spectral_peak_trend: one line per speed along the CLP, each divided by its own healthy peak
     let peaks = r.figures.iter().find(|f| f.id == "peaks").unwrap();
-    let lines: Vec<_> = peaks.series.iter().filter(|s| !s.name.contains("fit")).collect();
+    let lines: Vec<_> = peaks
+        .series
+        .iter()
+        .filter(|s| !s.name.contains("fit"))
+        .collect();
     assert_eq!(lines.len(), 2);
     assert_eq!(lines[1].name, "Shaft frequency 40 Hz");
     assert_eq!(peaks.x_label, "CLP (%)");
@@ -217,7 +221,12 @@ fn every_series_is_relative_to_the_healthy_case_at_its_own_operating_point() {
     // versus_healthy: the healthy case 3 is neither above nor below itself
     for id in ["above", "below"] {
         let c = r.claims.iter().find(|c| c.id == id).unwrap();
-        assert_eq!(c.verdict, gearcrack::results::Verdict::Differs, "{}", c.observed);
+        assert_eq!(
+            c.verdict,
+            gearcrack::results::Verdict::Differs,
+            "{}",
+            c.observed
+        );
     }
 
     // stiffness_summary: no drop at a healthy case, a drop at the cracked ones

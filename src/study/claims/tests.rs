@@ -2,12 +2,12 @@
 
 use super::constant::Constant;
 use super::fit::Fit;
+use super::kind::Relation;
 use super::monotonic::{Direction, Monotonic};
 use super::peak_count::PeakCount;
 use super::ranking::{Aggregate, Rank, Ranking};
 use super::rise_then_fall::RiseThenFall;
 use super::scalar::{Bound, Scalar};
-use super::kind::Relation;
 use super::values::Values;
 use super::*;
 use crate::signal::indicators::Indicator;
