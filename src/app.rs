@@ -153,18 +153,29 @@ pub fn compute_with(
     cache: Option<&CaseCache>,
     tick: &(dyn Fn() + Sync),
 ) -> Result<(StudyResults, ComputeTimings), AppError> {
+    // The experiments are independent: they run side by side on the worker threads (each
+    // also parallel over its cases), and their results are taken in the given order, so the
+    // report does not depend on the thread count; the first failing experiment in that order
+    // is the one reported.
+    use rayon::prelude::*;
+    let computed: Vec<_> = exps
+        .par_iter()
+        .map(|e| {
+            let start = Instant::now();
+            let cx = Compute {
+                shard: Shard::ALL,
+                cache,
+                tick,
+            };
+            study::run_with(e, cx).map(|(r, st)| (r, st, start.elapsed()))
+        })
+        .collect();
     let mut results = Vec::with_capacity(exps.len());
     let mut t = ComputeTimings::default();
-    for e in exps {
-        let start = Instant::now();
-        let cx = Compute {
-            shard: Shard::ALL,
-            cache,
-            tick,
-        };
-        let (r, st) = study::run_with(e, cx).map_err(|err| failure(e, err))?;
+    for (e, c) in exps.iter().zip(computed) {
+        let (r, st, elapsed) = c.map_err(|err| failure(e, err))?;
         t.stages += st;
-        t.experiments.push((e.id.clone(), start.elapsed()));
+        t.experiments.push((e.id.clone(), elapsed));
         results.push(r);
     }
     Ok((

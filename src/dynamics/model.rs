@@ -473,7 +473,26 @@ impl ExcitationTable {
                     .collect()
             })
             .collect();
+        // The excitation of a mesh period depends on the shift only through the tables of the
+        // teeth in contact: a shift whose teeth have the same tables as an earlier shift's
+        // repeats that shift's entries (same inputs, same operations, bit-identical).
+        let mut engaged: Vec<usize> = kinematics
+            .iter()
+            .flat_map(|(c, _)| c.as_slice().iter().map(|&(tooth, _)| tooth))
+            .collect();
+        engaged.sort_unstable();
+        engaged.dedup();
+        let mut blocks: Vec<(Vec<usize>, Vec<Excitation>)> = Vec::new();
         for shift in 0..teeth {
+            let signature: Vec<usize> = engaged
+                .iter()
+                .map(|&t| table_of_tooth[(t + shift) % teeth])
+                .collect();
+            if let Some((_, block)) = blocks.iter().find(|(sig, _)| *sig == signature) {
+                block.iter().for_each(|&e| put(e));
+                continue;
+            }
+            let mut block = Vec::with_capacity(period);
             for (r, (c, arms)) in kinematics.iter().enumerate() {
                 let mut pairs = [PairContact {
                     tooth: 0,
@@ -487,8 +506,11 @@ impl ExcitationTable {
                     *p = PairContact { tooth, s, k };
                 }
                 let pairs = &pairs[..c.len()];
-                put(excitation(pairs, friction_with_arms(mu, 1.0, pairs, arms)));
+                let e = excitation(pairs, friction_with_arms(mu, 1.0, pairs, arms));
+                put(e);
+                block.push(e);
             }
+            blocks.push((signature, block));
         }
     }
 

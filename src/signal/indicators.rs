@@ -86,6 +86,32 @@ pub fn reference_indicators(x_healthy: &[f64]) -> Result<Indicators, IndicatorEr
     from_moments(&m, m.rms)
 }
 
+/// The healthy (reference) signal of a sweep, its moments computed once for every case that
+/// is referenced to it: [`Reference::indicators`] is [`reference_indicators`] of the signal and
+/// [`Reference::rms`] its [`rms`], with the same numbers and errors.
+pub struct Reference {
+    moments: Result<Moments, IndicatorError>,
+}
+
+impl Reference {
+    pub fn new(x_healthy: &[f64]) -> Self {
+        Self {
+            moments: Moments::of(x_healthy),
+        }
+    }
+
+    /// [`reference_indicators`] of the healthy signal.
+    pub fn indicators(&self) -> Result<Indicators, IndicatorError> {
+        let m = self.moments.as_ref().map_err(Clone::clone)?;
+        from_moments(m, m.rms)
+    }
+
+    /// [`rms`] of the healthy signal.
+    pub fn rms(&self) -> Result<f64, IndicatorError> {
+        self.moments.as_ref().map(|m| m.rms).map_err(Clone::clone)
+    }
+}
+
 fn from_moments(m: &Moments, rms_healthy: f64) -> Result<Indicators, IndicatorError> {
     let cf = m.peak / m.rms;
     let ind = Indicators {

@@ -260,6 +260,54 @@ fn draw_case(
     }
 }
 
+/// Which of a case's noisy signals [`noisy_signal_into`] draws.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NoisySignal {
+    /// x_case + n₁ ([`NoisyCase::original`]).
+    Original,
+    /// (x_case + n₁) − (x_healthy + n₂) ([`NoisyCase::residual`]).
+    Residual,
+}
+
+/// One of the noisy signals of case `case_index` into the reused buffer `out` (overwritten),
+/// bit-identical to that field of [`noisy_case`] with the same inputs and failing where it
+/// fails: n₁ and n₂ are drawn in sample order from their own streams, and the original signal
+/// draws n₁ only (n₂ does not enter it).
+pub fn noisy_signal_into(
+    x_case: &[f64],
+    healthy: &HealthySignal<'_>,
+    snr_db: f64,
+    seed: u64,
+    case_index: u32,
+    which: NoisySignal,
+    out: &mut Vec<f64>,
+) -> Result<(), NoiseError> {
+    check_lengths(x_case, healthy.x)?;
+    let sigma_case = noise_sigma(x_case, snr_db)?;
+    let mut n1 = NoiseSource::for_case(seed, case_index, REALISATION_CASE);
+    out.clear();
+    out.reserve(x_case.len());
+    match which {
+        NoisySignal::Original => {
+            out.extend(
+                x_case
+                    .iter()
+                    .map(|&v| v + sigma_case * n1.standard_normal()),
+            );
+        }
+        NoisySignal::Residual => {
+            let mut n2 = NoiseSource::for_case(seed, case_index, REALISATION_HEALTHY);
+            let sigma_healthy = healthy.sigma;
+            out.extend(x_case.iter().zip(healthy.x).map(|(&v, &h)| {
+                let o = v + sigma_case * n1.standard_normal();
+                let hn = h + sigma_healthy * n2.standard_normal();
+                o - hn
+            }));
+        }
+    }
+    Ok(())
+}
+
 /// Noisy original and paper residual of case `case_index` (docs/model.md §4.8): n₁ on stream
 /// `stream_id(case, 0)` added to `x_case`, n₂ on stream `stream_id(case, 1)` added to
 /// `x_healthy`, both at `snr_db` relative to their own signal's AC power. For the healthy case

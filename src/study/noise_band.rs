@@ -11,7 +11,7 @@
 use super::metric::{Metric, Quantity, SignalKind};
 use super::summary::{SignalCase, case_indicators, noise_case_key};
 use crate::experiment::Experiment;
-use crate::signal::indicators::Indicators;
+use crate::signal::indicators::{self, Indicators};
 use crate::signal::noise;
 use rayon::prelude::*;
 use std::sync::OnceLock;
@@ -89,37 +89,35 @@ fn draw<'a>(
     let cases: Vec<_> = (0..exp.sweeps.get(sweep)?.cases.len())
         .map(kept)
         .collect::<Option<_>>()?;
-    let healthy = cases.first()?.clean.clone();
     // `snr_db: .inf` means no noise, as in the analysis
     let snr = match exp.simulation.snr_db {
         f64::INFINITY => f64::MAX,
         snr => snr,
     };
+    let which = match signal {
+        SignalKind::Original => noise::NoisySignal::Original,
+        SignalKind::Residual => noise::NoisySignal::Residual,
+    };
+    let healthy = noise::HealthySignal::new(&cases.first()?.clean, snr).ok()?;
     (0..SEEDS)
         .into_par_iter()
         .map(|k| {
             let seed = exp.simulation.seed.wrapping_add(k);
-            let noisy: Vec<Vec<f64>> = cases
-                .iter()
-                .enumerate()
-                .map(|(c, sc)| {
-                    let n =
-                        noise::noisy_case(&sc.clean, &healthy, snr, seed, noise_case_key(sweep, c))
-                            .ok()?;
-                    Some(match signal {
-                        SignalKind::Original => n.original,
-                        SignalKind::Residual => n.residual,
-                    })
-                })
-                .collect::<Option<_>>()?;
-            let h = noisy.first()?;
-            Some(
-                noisy
-                    .iter()
-                    .enumerate()
-                    .map(|(c, x)| case_indicators(x, h, c == 0))
-                    .collect(),
-            )
+            // as `case_indicators`: case 0 against its own RMS, the others against case 0's
+            // (the healthy noisy signal of this seed), whose moments are computed once
+            let mut x = Vec::new();
+            let mut reference = None;
+            let mut out = Vec::with_capacity(cases.len());
+            for (c, sc) in cases.iter().enumerate() {
+                let key = noise_case_key(sweep, c);
+                noise::noisy_signal_into(&sc.clean, &healthy, snr, seed, key, which, &mut x)
+                    .ok()?;
+                out.push({
+                    let r = reference.get_or_insert_with(|| indicators::Reference::new(&x));
+                    case_indicators(&x, r, c == 0)
+                });
+            }
+            Some(out)
         })
         .collect()
 }

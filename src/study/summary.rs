@@ -83,12 +83,18 @@ pub fn noise_case_key(sweep: usize, case: usize) -> u32 {
     (sweep as u32) << 16 | case as u32
 }
 
-/// The indicators of a signal against its healthy reference; the healthy case uses its own RMS.
-pub fn case_indicators(x: &[f64], healthy: &[f64], is_reference: bool) -> Option<Indicators> {
+/// The indicators of a signal against its healthy reference (its moments computed once per
+/// sweep); the healthy case (`is_reference`, `x` the signal `healthy` was built from) uses its
+/// own RMS.
+pub fn case_indicators(
+    x: &[f64],
+    healthy: &indicators::Reference,
+    is_reference: bool,
+) -> Option<Indicators> {
     if is_reference {
-        indicators::reference_indicators(x).ok()
+        healthy.indicators().ok()
     } else {
-        let rms_h = indicators::rms(healthy).ok()?;
+        let rms_h = healthy.rms().ok()?;
         indicators::indicators(x, rms_h).ok()
     }
 }

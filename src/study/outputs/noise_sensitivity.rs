@@ -5,8 +5,8 @@ use super::kind::{Built, Kind, Labels, Meta, figure, series, table};
 use crate::experiment::{InputError, ItemCheck};
 use crate::format;
 use crate::results::{Cell, FigureKind, SeriesStyle};
-use crate::signal::indicators::Indicator;
-use crate::signal::noise::{self, NoisyCase};
+use crate::signal::indicators::{self, Indicator};
+use crate::signal::noise;
 use crate::study::error::StudyError;
 use crate::study::data::{StudyData, case_indicators, noise_case_key};
 use crate::study::metric::{self, Quantity, SignalKind};
@@ -93,38 +93,36 @@ impl Kind for NoiseSensitivity {
         let cleans: Vec<&[f64]> = (0..exp.sweeps[sweep].cases.len())
             .map(|c| Ok(d.kept(sweep, c)?.clean.as_slice()))
             .collect::<Result<_, StudyError>>()?;
-        let healthy = cleans[0];
-        // raw[k][c][i]: indicator i of case c with noise seed k
+        let healthy = noise::HealthySignal::new(cleans[0], snr)
+            .map_err(|e| StudyError::Signal(e.to_string()))?;
+        let which = match signal {
+            SignalKind::Original => noise::NoisySignal::Original,
+            SignalKind::Residual => noise::NoisySignal::Residual,
+        };
+        // raw[k][c][i]: indicator i of case c with noise seed k; as `case_indicators`: case 0
+        // against its own RMS, the others against case 0's, whose moments are computed once
         let raw: PerSeed = (0..self.seeds as u64)
             .into_par_iter()
             .map(|k| -> Result<Vec<Vec<f64>>, StudyError> {
                 let seed = base_seed.wrapping_add(k);
-                let noisy: Vec<NoisyCase> = cleans
+                let mut x = Vec::new();
+                let mut reference: Option<indicators::Reference> = None;
+                cleans
                     .iter()
                     .enumerate()
-                    .map(|(c, x)| {
-                        noise::noisy_case(x, healthy, snr, seed, noise_case_key(sweep, c))
-                    })
-                    .collect::<Result<_, _>>()
-                    .map_err(|e| StudyError::Signal(e.to_string()))?;
-                let pick = |n: &NoisyCase| -> Vec<f64> {
-                    match signal {
-                        SignalKind::Original => n.original.clone(),
-                        SignalKind::Residual => n.residual.clone(),
-                    }
-                };
-                let h = pick(&noisy[0]);
-                Ok(noisy
-                    .iter()
-                    .enumerate()
-                    .map(|(c, n)| {
-                        let ind = case_indicators(&pick(n), &h, c == 0);
-                        self.indicators
+                    .map(|(c, clean)| {
+                        let key = noise_case_key(sweep, c);
+                        noise::noisy_signal_into(clean, &healthy, snr, seed, key, which, &mut x)
+                            .map_err(|e| StudyError::Signal(e.to_string()))?;
+                        let r = reference.get_or_insert_with(|| indicators::Reference::new(&x));
+                        let ind = case_indicators(&x, r, c == 0);
+                        Ok(self
+                            .indicators
                             .iter()
                             .map(|i| ind.as_ref().map(|v| i.get(v)).unwrap_or(f64::NAN))
-                            .collect()
+                            .collect())
                     })
-                    .collect())
+                    .collect()
             })
             .collect::<Result<_, _>>()?;
         // the plotted quantity, each seed against its own healthy case (docs/model.md P18)
