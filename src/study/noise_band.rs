@@ -11,7 +11,7 @@
 use super::metric::{Metric, Quantity, SignalKind};
 use super::summary::{SignalCase, case_indicators, noise_case_key};
 use crate::experiment::Experiment;
-use crate::signal::indicators::Indicators;
+use crate::signal::indicators::{self, Indicators};
 use crate::signal::noise;
 use rayon::prelude::*;
 use std::sync::OnceLock;
@@ -97,37 +97,45 @@ fn draw<'a>(
         f64::INFINITY => f64::MAX,
         snr => snr,
     };
+    let which = match signal {
+        SignalKind::Original => noise::NoisySignal::Original,
+        SignalKind::Residual => noise::NoisySignal::Residual,
+    };
     (0..SEEDS)
         .into_par_iter()
         .map(|k| {
-            let noisy: Vec<Vec<f64>> = cases
-                .iter()
-                .enumerate()
-                .map(|(c, sc)| {
-                    let seed = exp.simulation_of(sweep, c).seed.wrapping_add(k);
-                    let healthy = &cases.get(reference(c))?.clean;
-                    let n = noise::noisy_case(
-                        &sc.clean,
-                        healthy,
-                        snr(c),
-                        seed,
-                        noise_case_key(sweep, c),
-                    )
-                    .ok()?;
-                    Some(match signal {
-                        SignalKind::Original => n.original,
-                        SignalKind::Residual => n.residual,
-                    })
-                })
-                .collect::<Option<_>>()?;
-            noisy
-                .iter()
-                .enumerate()
-                .map(|(c, x)| {
-                    let r = reference(c);
-                    Some(case_indicators(x, noisy.get(r)?, c == r))
-                })
-                .collect()
+            // one noisy signal of case `c` under this seed into `x`, against its reference's
+            // clean signal at the case's own SNR (as the analysis draws it)
+            let draw_into = |c: usize, x: &mut Vec<f64>| -> Option<()> {
+                let sc: &SignalCase = cases.get(c)?;
+                let healthy =
+                    noise::HealthySignal::new(&cases.get(reference(c))?.clean, snr(c)).ok()?;
+                let seed = exp.simulation_of(sweep, c).seed.wrapping_add(k);
+                let key = noise_case_key(sweep, c);
+                noise::noisy_signal_into(&sc.clean, &healthy, snr(c), seed, key, which, x).ok()
+            };
+            // as `case_indicators`: a reference against its own RMS, the others against their
+            // reference's noisy signal of this seed, whose moments are computed once
+            let mut x = Vec::new();
+            let mut references: Vec<Option<indicators::Reference>> =
+                (0..cases.len()).map(|_| None).collect();
+            for c in 0..cases.len() {
+                let r = reference(c);
+                if references.get(r)?.is_none() {
+                    draw_into(r, &mut x)?;
+                    references[r] = Some(indicators::Reference::new(&x));
+                }
+            }
+            let mut out = Vec::with_capacity(cases.len());
+            for c in 0..cases.len() {
+                let r = reference(c);
+                let healthy = references.get(r)?.as_ref()?;
+                if c != r {
+                    draw_into(c, &mut x)?;
+                }
+                out.push(case_indicators(&x, healthy, c == r));
+            }
+            Some(out)
         })
         .collect()
 }
