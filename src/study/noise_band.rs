@@ -150,6 +150,54 @@ mod tests {
     use super::*;
 
     #[test]
+    fn each_case_is_drawn_against_its_own_healthy_reference() {
+        use crate::signal::indicators::Indicator;
+        use std::sync::Arc;
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        // cases (20 Hz, 0), (20 Hz, 30 %), (40 Hz, 0), (40 Hz, 30 %): references 0, 0, 2, 2
+        let exp = crate::experiment::load_text(
+            &root.join("experiments/noise-band-grid.yaml"),
+            "title: t\nbase: base/paper.yaml\nsimulation: {sample_rate_hz: 268200.0}\nsweeps:\n  - id: g\n    grid:\n      - {parameter: operating.shaft_frequency_hz, values: [20, 40]}\n      - {parameter: crack.clp_percent, values: [0, 30]}\noutputs:\n  - {kind: crack_cases, id: t, sweep: g}\n",
+        )
+        .unwrap();
+        let refs: Vec<usize> = exp.sweeps[0].cases.iter().map(|c| c.reference).collect();
+        assert_eq!(refs, vec![0, 0, 2, 2]);
+        // the 40 Hz records are shorter than the 20 Hz ones, and of another amplitude
+        let signal = |n: usize, a: f64| -> SignalCase {
+            let x: Vec<f64> = (0..n).map(|i| a * (0.3 * i as f64).sin()).collect();
+            SignalCase {
+                noisy: noise::noisy_case(&x, &x, 20.0, 1, 0).unwrap(),
+                clean: Arc::new(x),
+                spectrum_original: None,
+                spectrum_residual: None,
+            }
+        };
+        let cases = [
+            signal(64, 1e-6),
+            signal(64, 2e-6),
+            signal(48, 5e-6),
+            signal(48, 7e-6),
+        ];
+        let kept = |c: usize| cases.get(c);
+        let band = NoiseBand::new(1);
+        let rms = Metric::Indicator(Indicator::Rms);
+        let values = |c: usize, q: Quantity| {
+            band.values(&exp, &kept, 0, c, SignalKind::Original, rms, q)
+                .unwrap()
+        };
+        assert!(values(2, Quantity::Normalised).iter().all(|&v| v == 1.0));
+        let (v3, v2) = (values(3, Quantity::Value), values(2, Quantity::Value));
+        let n3 = values(3, Quantity::Normalised);
+        assert_eq!(n3.len(), SEEDS as usize);
+        for k in 0..n3.len() {
+            assert_eq!(n3[k], v3[k] / v2[k], "seed {k}");
+        }
+        // at 20 Hz, against case 0
+        let (v1, v0) = (values(1, Quantity::Value), values(0, Quantity::Value));
+        assert_eq!(values(1, Quantity::Normalised)[0], v1[0] / v0[0]);
+    }
+
+    #[test]
     fn the_step_sigma_is_the_sample_deviation_of_the_paired_steps() {
         // steps 1, 2, 3: mean 2, sample variance 1
         let s = step_sigma(&[0.0, 0.0, 0.0], &[1.0, 2.0, 3.0]).unwrap();
