@@ -1,10 +1,11 @@
 //! The finite-element tooth stiffness of one crack state (budget: ≤ 300 ms single-threaded in
 //! release): mesh, assembly, one sparse Cholesky factorisation and all nine load positions of
-//! paper Fig. 11, at the converged mesh, for the healthy pinion and for CLP 45 %.
+//! paper Fig. 11, at the converged mesh, for the healthy pinion and for CLP 45 %. Every
+//! iteration solves ([`FeToothModel::solve`] bypasses the run's memo of FE results).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use gearcrack::fe::tooth::{FeToothModel, MeshSettings};
-use gearcrack::stiffness::StiffnessModel;
+use gearcrack::fe::tooth::{CHAIN_POSITIONS, FeToothModel, MeshSettings};
+use gearcrack::stiffness::{Gear, StiffnessModel};
 use std::hint::black_box;
 
 fn fe_tooth(c: &mut Criterion) {
@@ -22,7 +23,13 @@ fn fe_tooth(c: &mut Criterion) {
     for clp in [0.0, 45.0] {
         let q = clp / 100.0 * exp.crack_path.path_length;
         group.bench_function(format!("nine_positions_clp_{clp}"), |b| {
-            b.iter(|| black_box(model.pinion(black_box(q), 9).unwrap()))
+            b.iter(|| {
+                black_box(
+                    model
+                        .solve(Gear::Pinion, black_box(q), CHAIN_POSITIONS)
+                        .unwrap(),
+                )
+            })
         });
     }
     group.finish();

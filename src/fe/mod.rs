@@ -7,11 +7,13 @@
 //! - [`mesh`]: constrained Delaunay triangulation with refinement (spade), graded boundaries,
 //!   cracks as traction-free slits (duplicated nodes).
 //! - [`solve`]: assembly and sparse Cholesky (faer), one factorisation for all load cases.
+//! - [`memo`]: the bounded memo of FE results (least recently used dropped first).
 //! - [`tooth`]: the paper's problem: the whole gear with the bore fixed, a Hertzian pressure along
 //!   the line of action at the angle-ratio positions of paper Fig. 11, two deflection measures.
 
 mod domain;
 pub mod element;
+pub mod memo;
 pub mod mesh;
 pub mod solve;
 pub mod tooth;

@@ -17,6 +17,8 @@ use super::FeError;
 use super::domain::*;
 pub use super::domain::{Contact, LoadPosition, MeshSettings};
 use super::element::Material;
+pub use super::memo::MEMO_CAPACITY;
+use super::memo::Memo;
 use super::mesh::{self, Mesh, RefineOptions};
 use super::solve::Factorised;
 use crate::crack::CrackPath;
@@ -24,8 +26,7 @@ use crate::geometry::ToothGeometry;
 use crate::params::{CrackPathParams, FeCrack, PairParams};
 use crate::stiffness::{FittedTeeth, Gear, StiffnessModel, ToothFit};
 use rayon::prelude::*;
-use std::collections::HashMap;
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::{Arc, LazyLock};
 
 /// The FE single-tooth stiffness at each load position, and what the mesh was.
 #[derive(Debug, Clone, PartialEq)]
@@ -165,22 +166,22 @@ pub fn tooth_stiffness(
     })
 }
 
-/// The FE solves of this run, by their inputs: each distinct tooth problem (gear, crack state,
-/// mesh, load, positions) is solved once per run, whichever experiment or output asks first
-/// (docs/model.md §3.5). A result is a pure function of its key.
+/// The FE solves of this process, by their inputs: each distinct tooth problem (gear, crack
+/// state, mesh, load, positions) is solved once while the bounded memo holds it
+/// ([`super::memo`], at most [`MEMO_CAPACITY`] results), whichever experiment or output asks
+/// first (docs/model.md §3.5). A result is a pure function of its key.
+static SOLVED: LazyLock<Memo<ToothFeResult>> = LazyLock::new(|| Memo::new(MEMO_CAPACITY));
+
 fn memo(
     key: String,
     solve: impl FnOnce() -> Result<ToothFeResult, FeError>,
 ) -> Result<Arc<ToothFeResult>, FeError> {
-    static SOLVED: OnceLock<Mutex<HashMap<String, Arc<ToothFeResult>>>> = OnceLock::new();
-    let solved = SOLVED.get_or_init(Default::default);
-    let lock = || solved.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some(r) = lock().get(&key) {
-        return Ok(r.clone());
-    }
-    let r = Arc::new(solve()?);
-    lock().insert(key, r.clone());
-    Ok(r)
+    SOLVED.get_or_solve(key, solve)
+}
+
+/// Number of FE results the process-wide memo holds now (at most [`MEMO_CAPACITY`]).
+pub fn memo_len() -> usize {
+    SOLVED.len()
 }
 
 /// Load positions of the FE single-tooth stiffness in the chain: AR = i/8, the nine of paper
@@ -212,6 +213,14 @@ pub struct FeToothModel {
     crack: CrackPathParams,
     material: Material,
     contact: Contact,
+    settings: MeshSettings,
+}
+
+/// One tooth problem of a [`FeToothModel`]: the tooth, its (AR, α1) load positions, its crack.
+struct Problem<'a> {
+    geometry: &'a ToothGeometry,
+    positions: Vec<(f64, f64)>,
+    crack: Option<CrackPath>,
     settings: MeshSettings,
 }
 
@@ -303,8 +312,45 @@ impl FeToothModel {
         crack_length: f64,
         positions: usize,
     ) -> Result<Arc<ToothFeResult>, FeError> {
+        let problem = self.problem(which, crack_length, positions)?;
+        self.memo_solve(&problem)
+    }
+
+    /// The result of `problem` from the memo of the run, solved there unless held.
+    fn memo_solve(&self, problem: &Problem<'_>) -> Result<Arc<ToothFeResult>, FeError> {
+        // Everything the solve depends on; f64 Debug output round-trips, so equal keys are
+        // equal inputs.
+        let key = format!(
+            "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
+            problem.geometry,
+            self.material,
+            self.contact,
+            problem.settings,
+            problem.positions,
+            problem.crack,
+            self.pem.options().fe_crack
+        );
+        memo(key, || self.solve_problem(problem))
+    }
+
+    /// The same as [`Self::tooth`], always solved (mesh, assembly, factorisation, all positions),
+    /// never taken from or put into the memo of the run.
+    pub fn solve(
+        &self,
+        which: Gear,
+        crack_length: f64,
+        positions: usize,
+    ) -> Result<ToothFeResult, FeError> {
+        self.solve_problem(&self.problem(which, crack_length, positions)?)
+    }
+
+    fn problem(
+        &self,
+        which: Gear,
+        crack_length: f64,
+        positions: usize,
+    ) -> Result<Problem<'_>, FeError> {
         let opts = self.pem.options();
-        let pos = self.pem.ratio_positions(which, positions, opts.angle_ratio);
         let (geometry, crack) = match which {
             Gear::Pinion => (
                 &self.pem.mesh().pinion,
@@ -312,22 +358,23 @@ impl FeToothModel {
             ),
             Gear::Gear => (&self.pem.mesh().gear, None),
         };
-        // Everything the solve depends on; f64 Debug output round-trips, so equal keys are
-        // equal inputs.
-        let key = format!(
-            "{geometry:?}|{:?}|{:?}|{:?}|{pos:?}|{crack:?}|{:?}",
-            self.material, self.contact, self.settings, opts.fe_crack
-        );
-        memo(key, || {
-            tooth_stiffness(
-                geometry,
-                &self.material,
-                &self.contact,
-                &pos,
-                crack.as_ref().map(|c| (c, opts.fe_crack)),
-                &self.settings,
-            )
+        Ok(Problem {
+            geometry,
+            positions: self.pem.ratio_positions(which, positions, opts.angle_ratio),
+            crack,
+            settings: self.settings,
         })
+    }
+
+    fn solve_problem(&self, p: &Problem<'_>) -> Result<ToothFeResult, FeError> {
+        tooth_stiffness(
+            p.geometry,
+            &self.material,
+            &self.contact,
+            &p.positions,
+            p.crack.as_ref().map(|c| (c, self.pem.options().fe_crack)),
+            &p.settings,
+        )
     }
 
     /// The single-tooth stiffness of a tooth of `which` as the chain uses it: the centre-line
@@ -378,7 +425,8 @@ impl FeToothModel {
     }
 
     /// h-convergence of K at the pitch point for a crack of `crack_length`: the mesh with every
-    /// size scaled by each of `factors`.
+    /// size scaled by each of `factors`, the levels solved in parallel, each once per run (the
+    /// memo).
     pub fn convergence(
         &self,
         crack_length: f64,
@@ -388,16 +436,14 @@ impl FeToothModel {
         let pitch = mesh.pinion_alpha1(mesh.s_p);
         let crack = self.crack_path(crack_length)?;
         factors
-            .iter()
+            .par_iter()
             .map(|&factor| {
-                let r = tooth_stiffness(
-                    &mesh.pinion,
-                    &self.material,
-                    &self.contact,
-                    &[(f64::NAN, pitch)],
-                    Some((&crack, self.pem.options().fe_crack)),
-                    &self.settings.scaled(factor),
-                )?;
+                let r = self.memo_solve(&Problem {
+                    geometry: &mesh.pinion,
+                    positions: vec![(f64::NAN, pitch)],
+                    crack: Some(crack.clone()),
+                    settings: self.settings.scaled(factor),
+                })?;
                 Ok(ConvergenceLevel {
                     factor,
                     dofs: r.dofs,

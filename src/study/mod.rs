@@ -30,6 +30,7 @@ use crate::format;
 use crate::results::{ExperimentResult, Flag, FlagLevel, ParameterRow};
 use data::StudyData;
 use plan::Plan;
+use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -207,12 +208,15 @@ fn finish(
     mut t: Timings,
 ) -> Result<(ExperimentResult, Timings), StudyError> {
     let exp = data.exp;
-    // the outputs' own analysis steps, then the builds, which only read
+    // the outputs' own analysis steps (independent: in parallel, the first error in output
+    // order reported), then the builds, which only read
     let start = Instant::now();
     let analysed = plan
         .outputs
-        .iter()
+        .par_iter()
         .map(|o| o.analyse(data))
+        .collect::<Vec<_>>()
+        .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
     t.signals += start.elapsed();
     let start = Instant::now();

@@ -7,7 +7,9 @@ use crate::format;
 use crate::numerics::{polyfit, polyval, r_squared};
 use crate::params::AngleRatio;
 use crate::results::{Cell, FigureKind, SeriesStyle};
-use crate::stiffness::StiffnessRatioCurve;
+use crate::fe::tooth::CHAIN_POSITIONS;
+use crate::params::StiffnessMethod;
+use crate::stiffness::{FIT_DEGREE, Gear};
 use crate::study::error::StudyError;
 use crate::study::data::StudyData;
 use crate::study::needs::Needs;
@@ -46,7 +48,9 @@ pub struct StiffnessRatio {
 /// One crack state's curve, its SR values and their fit.
 pub struct Curve {
     fraction: f64,
-    curve: StiffnessRatioCurve,
+    /// AR_i and K_i (N/m) at the load positions.
+    ar: Vec<f64>,
+    stiffness: Vec<f64>,
     sr: Vec<f64>,
     /// Coefficients (highest power first), R², and the fitted SR at AR = 0, 0.01, …, 1.
     fit: Option<(Vec<f64>, f64, Vec<f64>)>,
@@ -55,6 +59,61 @@ pub struct Curve {
 /// The angle ratios at which a fit is drawn.
 fn fit_ar() -> Vec<f64> {
     (0..=100).map(|i| i as f64 / 100.0).collect()
+}
+
+impl StiffnessRatio {
+    /// With `model.stiffness_method: finite_element`: the FE centre-line K_i of the pinion at
+    /// the chain's nine positions AR = i/8 and the chain's own sixth-degree fit of K_i/K_max
+    /// (paper §3, Table 3; docs/model.md §3.5), both divided by the reference of `normalise`
+    /// (K_max of the healthy tooth or of the same tooth).
+    fn analyse_fe(&self, d: &StudyData) -> Result<Vec<Curve>, StudyError> {
+        let model = super::fe_tooth_stiffness::fe_model(d)?;
+        let healthy = model.fit(Gear::Pinion, 0.0, CHAIN_POSITIONS)?;
+        self.crack_fractions
+            .iter()
+            .zip(&self.lengths)
+            .map(|(&fraction, &q)| {
+                let fit = model.fit(Gear::Pinion, q, CHAIN_POSITIONS)?;
+                let reference = match self.normalise {
+                    RatioNormalisation::Healthy => healthy.k_max,
+                    RatioNormalisation::Own => fit.k_max,
+                };
+                let sr: Vec<f64> = fit.k.iter().map(|k| k / reference).collect();
+                let scale = fit.k_max / reference;
+                // SR(AR) = (K_max/reference) Σ c_j AR^j, highest power first.
+                let coef: Vec<f64> = fit.coefficients.iter().rev().map(|c| c * scale).collect();
+                let r2 = r_squared(&fit.ar, &sr, |x| fit.at_ratio(x) / reference);
+                let fy = fit_ar().iter().map(|&x| fit.at_ratio(x) / reference).collect();
+                Ok(Curve {
+                    fraction,
+                    ar: fit.ar.clone(),
+                    stiffness: fit.k.clone(),
+                    sr,
+                    fit: Some((coef, r2, fy)),
+                })
+            })
+            .collect()
+    }
+
+    /// The figure note under `finite_element`.
+    fn fe_note(&self) -> String {
+        let mut note = format!(
+            "model.stiffness_method: finite_element. Markers: the finite-element centre-line \
+             single-tooth stiffness K_i (docs/model.md §3.5) at the {CHAIN_POSITIONS} positions \
+             AR = i/{} the chain uses; lines: the chain's degree-{FIT_DEGREE} least-squares fit of \
+             K_i/K_max (paper §3, Table 3), the single-tooth stiffness that enters the mesh \
+             stiffness with the constant Hertz stiffness.",
+            CHAIN_POSITIONS - 1
+        );
+        if self.positions as usize != CHAIN_POSITIONS || self.fit_degree as usize != FIT_DEGREE {
+            note.push_str(&format!(
+                " The output's positions ({}) and fit_degree ({}) apply to the potential-energy \
+                 method only.",
+                self.positions, self.fit_degree
+            ));
+        }
+        note
+    }
 }
 
 impl Kind for StiffnessRatio {
@@ -92,6 +151,9 @@ impl Kind for StiffnessRatio {
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Vec<Curve>, StudyError> {
+        if d.exp.model.stiffness_method == StiffnessMethod::FiniteElement {
+            return self.analyse_fe(d);
+        }
         let m = d.model()?;
         let ar = d.exp.model.angle_ratio;
         self.crack_fractions
@@ -112,7 +174,8 @@ impl Kind for StiffnessRatio {
                 });
                 Ok(Curve {
                     fraction,
-                    curve,
+                    ar: curve.ar,
+                    stiffness: curve.stiffness,
                     sr,
                     fit,
                 })
@@ -121,12 +184,21 @@ impl Kind for StiffnessRatio {
     }
 
     fn build(&self, m: &Meta, d: &StudyData, data: Vec<Curve>) -> Result<Built, StudyError> {
-        let (positions, degree) = (self.positions, self.fit_degree);
+        let fe = d.exp.model.stiffness_method == StiffnessMethod::FiniteElement;
+        let (positions, degree) = if fe {
+            (CHAIN_POSITIONS as u32, FIT_DEGREE as u32)
+        } else {
+            (self.positions, self.fit_degree)
+        };
         let ar = d.exp.model.angle_ratio;
         let mut f = figure(
             m,
             FigureKind::Chart,
-            "Single-tooth stiffness ratio against angle ratio (pinion)".into(),
+            if fe {
+                "Single-tooth stiffness ratio against angle ratio (pinion, finite elements and the chain's sixth-degree fit)".into()
+            } else {
+                "Single-tooth stiffness ratio against angle ratio (pinion)".into()
+            },
             "AR (θ_i/θ_max)",
             match self.normalise {
                 RatioNormalisation::Healthy => "SR (K_i / K_max of the healthy tooth)",
@@ -139,7 +211,13 @@ impl Kind for StiffnessRatio {
         let mut coeffs = table(
             m,
             "",
-            format!("Degree-{degree} polynomial fits SR(AR), highest power first"),
+            if fe {
+                format!(
+                    "Degree-{degree} polynomial fits SR(AR) the chain uses (finite elements), highest power first"
+                )
+            } else {
+                format!("Degree-{degree} polynomial fits SR(AR), highest power first")
+            },
             cols,
         );
         let mut cols = vec!["CLP (%)".to_string()];
@@ -158,7 +236,7 @@ impl Kind for StiffnessRatio {
             f.series.push(series(
                 label.clone(),
                 SeriesStyle::Markers,
-                c.curve.ar.clone(),
+                c.ar.clone(),
                 c.sr.clone(),
             ));
             let mut row: Vec<Cell> = vec![clp.into()];
@@ -174,14 +252,18 @@ impl Kind for StiffnessRatio {
             }
             coeffs.rows.push(row);
             let mut vrow: Vec<Cell> = vec![clp.into()];
-            vrow.extend(c.curve.stiffness.iter().map(|v| Cell::Number(*v)));
+            vrow.extend(c.stiffness.iter().map(|v| Cell::Number(*v)));
             values.rows.push(vrow);
         }
-        f.notes.push(format!(
+        if fe {
+            f.notes.push(self.fe_note());
+        } else {
+            f.notes.push(format!(
             "Potential-energy single-tooth stiffness (bending, shear, axial, fillet foundation; no Hertz) at {positions} load positions of equal {} angle from the start of the involute to the tip (AR definition `model.angle_ratio`: {}; docs/model.md §2.8). The paper used a SolidWorks FE model here.",
             match ar { AngleRatio::Roll => "roll", AngleRatio::Polar => "polar" },
             match ar { AngleRatio::Roll => "θ = roll angle α1 + α2", AngleRatio::Polar => "θ = polar angle inv(α_r)" },
         ));
+        }
         coeffs.notes.push(
             "The degree-6 fit is ill-conditioned (docs/model.md N8): compare fitted values, not coefficients."
                 .into(),
@@ -190,5 +272,77 @@ impl Kind for StiffnessRatio {
             figures: vec![f],
             tables: vec![coeffs, values],
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::fe::tooth::CHAIN_POSITIONS;
+    use crate::stiffness::Gear;
+    use std::path::Path;
+
+    /// Experiment text with a `stiffness_ratio` output at CLP 0 and 45 % under `method`.
+    fn run(method: &str) -> crate::results::ExperimentResult {
+        let text = format!(
+            "title: t\ndescription: d\nbase: base/paper.yaml\nmodel:\n  stiffness_method: {method}\n\
+             outputs:\n  - {{kind: stiffness_ratio, id: sr, clp_percent: [0, 45]}}\n"
+        );
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("experiments/sr-test.yaml");
+        let exp = crate::experiment::load_text(&path, &text).unwrap();
+        crate::study::run(&exp, &|| ()).unwrap().0
+    }
+
+    #[test]
+    fn under_finite_element_the_figure_shows_the_fe_ratios_and_the_chain_fit() {
+        let r = run("finite_element");
+        let f = &r.figures[0];
+        assert!(f.title.contains("finite elements"), "{}", f.title);
+        assert!(f.notes[0].contains("finite_element"), "{}", f.notes[0]);
+        // The FE stiffness by another route: the FE model's nine-position comparison.
+        let exp = crate::experiment::paper();
+        let pem =
+            crate::stiffness::StiffnessModel::new(&exp.pair, &exp.crack_path, &exp.model).unwrap();
+        let model = crate::fe::tooth::FeToothModel::new(
+            &pem,
+            &exp.pair,
+            &exp.crack_path,
+            exp.operating.input_torque,
+            crate::fe::tooth::MeshSettings::converged(),
+        );
+        let q45 = 0.45 * exp.crack_path.path_length;
+        let healthy = model.pinion(0.0, CHAIN_POSITIONS).unwrap();
+        let cracked = model.pinion(q45, CHAIN_POSITIONS).unwrap();
+        let k_max = healthy.fe.centre_line.iter().copied().fold(0.0, f64::max);
+        let names: Vec<&str> = f.series.iter().map(|s| s.name.as_str()).collect();
+        assert_eq!(
+            names,
+            ["CLP 0 %", "CLP 0 % fit", "CLP 45 %", "CLP 45 % fit"]
+        );
+        let curves = [
+            (&f.series[0], &f.series[1], &healthy, 0.0),
+            (&f.series[2], &f.series[3], &cracked, q45),
+        ];
+        for (markers, fit, c, q) in curves {
+            assert_eq!(markers.x.len(), CHAIN_POSITIONS);
+            for (i, (&x, &y)) in markers.x.iter().zip(&markers.y).enumerate() {
+                assert!((x - i as f64 / 8.0).abs() < 1e-15);
+                let want = c.fe.centre_line[i] / k_max;
+                assert!((y - want).abs() < 1e-12, "AR {x}: {y} vs {want}");
+            }
+            // The drawn fit is the chain's: through the markers within its residual (< 1 %).
+            let chain = model.fit(Gear::Pinion, q, CHAIN_POSITIONS).unwrap();
+            for (k, &x) in fit.x.iter().enumerate() {
+                assert!((fit.y[k] - chain.at_ratio(x) / k_max).abs() < 1e-12);
+            }
+            for i in [0, 2, 4, 6, 8] {
+                let y = fit.y[25 * i / 2];
+                assert!((y / markers.y[i] - 1.0).abs() < 0.01, "AR {i}/8");
+            }
+        }
+        // Not the potential-energy curve: at the lowest position the FE crack drop is larger.
+        let p = run("potential_energy");
+        let pem_45 = p.figures[0].series[2].y[0];
+        assert!(f.series[2].y[0] < pem_45 - 0.05, "{} vs {pem_45}", f.series[2].y[0]);
+        assert!(!p.figures[0].title.contains("finite"));
     }
 }
