@@ -2,7 +2,9 @@
 //! it is in use, whichever experiment or output of a run asks first, and the memo holds at most
 //! [`MEMO_CAPACITY`] results: the least recently used is dropped first. A result is a pure
 //! function of its key, so what the memo holds changes the time of a run, never its numbers.
-//! Concurrent requests for the same key wait for one solve.
+//! Concurrent requests for the same key wait for one solve; a solve must not itself wait on the
+//! memo or on other parallel work (FE solves are single-threaded), so a waiting thread never
+//! waits on itself.
 
 use super::FeError;
 use std::collections::HashMap;
