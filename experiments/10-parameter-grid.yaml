@@ -5,13 +5,14 @@ description: |
   simulations). Each case's residual, normalised indicators and spectral-peak change are
   taken against the healthy case at its own speed, so every speed's line starts from its own
   CLP 0. To keep the grid cheap the simulation is short (the base file's three revolutions,
-  the last two analysed) at 268.2 kHz, the coarsest sample rate that is a whole multiple of
-  every speed (600 Hz) and that RK4 resolves at the stiffest healthy mesh (at least
-  268 039 Hz): 26 820 samples per revolution at 10 Hz, 4470 at 60 Hz.
+  the last two analysed) at 300 kHz: a whole multiple of every speed (600 Hz), with margin
+  over the rate RK4 needs at the stiffest healthy mesh of either stiffness method (268 039 Hz
+  by potential energy, 276 691 Hz by finite elements, so that `--stiffness-method
+  finite_element` runs it too): 30 000 samples per revolution at 10 Hz, 5000 at 60 Hz.
 base: base/paper.yaml
 
 simulation:
-  sample_rate_hz: 268200.0
+  sample_rate_hz: 300000.0
 
 sweeps:
   - id: speed-clp
