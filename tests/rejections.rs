@@ -339,6 +339,63 @@ fn cases() -> Vec<(&'static str, String, &'static str, &'static str)> {
             "sweeps[2]",
             "exactly one of",
         ),
+        // a sweep's own gear pair and model
+        (
+            "sweep pair: unknown field",
+            sweep(&format!(
+                "  - id: p\n    single_crack: {{clp_percent: [0]}}\n    gear_pair:\n      pinion: {{teth: 20}}{r}\n"
+            )),
+            "sweeps[2].gear_pair.pinion",
+            "unknown field `teth`",
+        ),
+        (
+            "sweep model: unknown variant",
+            sweep(&format!(
+                "  - id: p\n    single_crack: {{clp_percent: [0]}}\n    model: {{crack_model: slanted}}{r}\n"
+            )),
+            "sweeps[2].model.crack_model",
+            "unknown variant `slanted`",
+        ),
+        (
+            "sweep pair: teeth out of range",
+            sweep(&format!(
+                "  - id: p\n    single_crack: {{clp_percent: [0]}}\n    gear_pair:\n      pinion: {{teeth: 2}}{r}\n"
+            )),
+            "sweeps[2].gear_pair.pinion.teeth",
+            "2 is out of range",
+        ),
+        (
+            "sweep pair: a tooth the sweep's pinion lacks",
+            sweep(&format!(
+                "  - id: p\n    single_crack: {{tooth: 22, clp_percent: [0, 10]}}{r}\n    gear_pair: {{pinion: {{teeth: 20}}}}\n"
+            )),
+            "sweeps[2].single_crack.tooth",
+            "pinion teeth are numbered 1…20",
+        ),
+        (
+            "sweep pair: a pointed tip",
+            sweep(&format!(
+                "  - id: p\n    single_crack: {{clp_percent: [0]}}\n    gear_pair:\n      pinion:\n        teeth: 12\n        profile_shift_coefficient: 0.8{r}\n"
+            )),
+            "sweeps[2].gear_pair.pinion.profile_shift_coefficient",
+            "sweep `p`: pinion",
+        ),
+        (
+            "sweep model: a crack outside model A's validity",
+            sweep(&format!(
+                "  - id: p{r}\n    single_crack: {{clp_percent: [0, 100]}}\n    model: {{crack_model: oblique}}\n"
+            )),
+            "sweeps[2]",
+            "Oblique crack model",
+        ),
+        (
+            "sweep output: unknown sweep of a one-pair output",
+            output(&format!(
+                "  - {{kind: iso_6336_stiffness, id: iso, sweep: nope}}{r}\n"
+            )),
+            "outputs[1].sweep",
+            "no sweep has the id `nope`",
+        ),
         // parameter grids
         (
             "grid: unknown parameter",

@@ -27,4 +27,5 @@ pub use read::{discover, load, load_all, load_bytes, load_text, paper};
 pub use refs::ItemCheck;
 pub use types::{
     AnalysisParams, Axis, Case, CaseParams, Experiment, InputValue, Item, Parameters, Sweep,
+    SweepParams,
 };

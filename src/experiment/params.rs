@@ -18,8 +18,13 @@ pub(super) fn convert_params(ctx: &Locator, p: RawParams) -> Result<Parameters, 
         .as_ref()
         .and_then(|m| m.root_fillet)
         .unwrap_or(RootFillet::Circular);
-    let pair = convert_pair(ctx, p.gear_pair.unwrap_or_default(), root_fillet)?;
-    let model = convert_model(ctx, p.model.unwrap_or_default())?;
+    let pair = convert_pair(
+        ctx,
+        p.gear_pair.unwrap_or_default(),
+        root_fillet,
+        "gear_pair",
+    )?;
+    let model = convert_model(ctx, p.model.unwrap_or_default(), "model")?;
     let crack_path = convert_crack_path(ctx, p.crack_path.unwrap_or_default())?;
     let operating = convert_operating(ctx, p.operating.unwrap_or_default(), &pair)?;
     let simulation = convert_simulation(ctx, p.simulation.unwrap_or_default(), &operating)?;
@@ -71,12 +76,14 @@ fn convert_gear(ctx: &Locator, g: RawGear, path: &str) -> Result<GearParams, Inp
     })
 }
 
-fn convert_pair(
+/// `gear_pair` (or a sweep's merged `sweeps[i].gear_pair`: `at` is the field path of the section).
+pub(super) fn convert_pair(
     ctx: &Locator,
     p: RawPair,
     root_fillet: RootFillet,
+    at: &str,
 ) -> Result<PairParams, InputError> {
-    let f = |name: &str| format!("gear_pair.{name}");
+    let f = |name: &str| format!("{at}.{name}");
     let module = units::mm(ctx.num(p.module_mm, &f("module_mm"), 0.0, 100.0, true)?);
     let pressure_angle = units::deg(ctx.num(
         p.pressure_angle_deg,
@@ -111,8 +118,8 @@ fn convert_pair(
             true,
         )?,
         poisson_ratio: ctx.num(p.poisson_ratio, &f("poisson_ratio"), 0.0, 0.4999, false)?,
-        pinion: convert_gear(ctx, p.pinion.unwrap_or_default(), "gear_pair.pinion")?,
-        gear: convert_gear(ctx, p.gear.unwrap_or_default(), "gear_pair.gear")?,
+        pinion: convert_gear(ctx, p.pinion.unwrap_or_default(), &f("pinion"))?,
+        gear: convert_gear(ctx, p.gear.unwrap_or_default(), &f("gear"))?,
         root_fillet,
         rack_tip_radius_coefficient: {
             let v = p
@@ -281,8 +288,13 @@ pub(super) fn convert_simulation(
     })
 }
 
-fn convert_model(ctx: &Locator, m: RawModel) -> Result<ModelOptions, InputError> {
-    let f = |name: &str| format!("model.{name}");
+/// `model` (or a sweep's merged `sweeps[i].model`: `at` is the field path of the section).
+pub(super) fn convert_model(
+    ctx: &Locator,
+    m: RawModel,
+    at: &str,
+) -> Result<ModelOptions, InputError> {
+    let f = |name: &str| format!("{at}.{name}");
     Ok(ModelOptions {
         crack_model: ctx.req(m.crack_model, &f("crack_model"))?,
         crack_orientation: ctx.req(m.crack_orientation, &f("crack_orientation"))?,

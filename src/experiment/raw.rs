@@ -276,6 +276,10 @@ pub struct RawSweep {
     pub grid: Option<Vec<RawAxis>>,
     /// Zipped lists: case k takes the k-th value of every axis.
     pub zip: Option<Vec<RawAxis>>,
+    /// This sweep's gear pair, merged field by field over the experiment's `gear_pair`.
+    pub gear_pair: Option<RawPair>,
+    /// This sweep's modelling choices, merged field by field over the experiment's `model`.
+    pub model: Option<RawModel>,
 }
 
 /// One axis of a parameter grid: a parameter (`operating.shaft_frequency_hz`,

@@ -278,7 +278,8 @@ fn load_text_owned(path: &Path, text: String) -> Result<Experiment, InputError> 
     };
     let own = raw.params();
     let merged = own.clone().merge(base_raw);
-    let parameters = parameter_rows(&own, &merged, ctx.base.as_ref().map(|b| &b.path));
+    let mut parameters = parameter_rows(&own, &merged, ctx.base.as_ref().map(|b| &b.path));
+    parameters.extend(sweep_rows(&raw.sweeps));
     convert(ctx, id, raw, merged, parameters)
 }
 
@@ -350,6 +351,27 @@ pub fn load_bytes(path: &Path, bytes: &[u8]) -> Result<Experiment, InputError> {
 }
 
 /// Every leaf of the merged parameters, with its origin.
+/// The parameters a sweep sets for itself (`sweeps[i].gear_pair.…`, `sweeps[i].model.…`).
+fn sweep_rows(sweeps: &[RawSweep]) -> Vec<InputValue> {
+    let mut out = Vec::new();
+    for (i, s) in sweeps.iter().enumerate() {
+        let own = RawParams {
+            gear_pair: s.gear_pair.clone(),
+            model: s.model.clone(),
+            ..RawParams::default()
+        };
+        out.extend(
+            parameter_rows(&own, &own, None)
+                .into_iter()
+                .map(|p| InputValue {
+                    field: format!("sweeps[{i}].{}", p.field),
+                    ..p
+                }),
+        );
+    }
+    out
+}
+
 fn parameter_rows(own: &RawParams, merged: &RawParams, base: Option<&PathBuf>) -> Vec<InputValue> {
     fn walk(prefix: &str, v: &serde_yaml::Value, out: &mut Vec<(String, String)>) {
         match v {

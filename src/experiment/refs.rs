@@ -112,6 +112,12 @@ impl<'a> ItemCheck<'a> {
         })
     }
 
+    /// The sweep whose gear pair and model an output that reads one pair uses (its optional
+    /// `sweep` field); None: the experiment's.
+    pub fn pair_sweep(&self, id: Option<&str>) -> Result<Option<usize>, InputError> {
+        id.map(|id| self.sweep(id, "sweep")).transpose()
+    }
+
     /// The indices of a non-empty list of sweeps.
     pub fn sweeps(&self, ids: &[String], name: &str) -> Result<Vec<usize>, InputError> {
         if ids.is_empty() {

@@ -5,12 +5,14 @@
 use super::error::InputError;
 use super::grid::{self, Combine};
 use super::locator::Locator;
+use super::params::{convert_model, convert_operating, convert_pair};
 use super::raw::*;
 use super::types::*;
-use crate::params::{CrackPathParams, CrackState, PairParams};
+use crate::params::{CrackPathParams, CrackState, PairParams, RootFillet};
 use crate::scenarios::{self, ScenarioCase, short_num};
 use crate::units;
 use std::collections::HashSet;
+use std::sync::Arc;
 
 /// Most sweeps of an experiment and cases of a sweep: the noise streams are keyed by
 /// sweep·2¹⁶ + case (docs/model.md §4.8), so both must stay below 2¹⁶.
@@ -60,11 +62,6 @@ pub(super) fn convert_sweeps(
     crack: &CrackPathParams,
     params: &RawParams,
 ) -> Result<Vec<Sweep>, InputError> {
-    let cx = SweepCx {
-        ctx,
-        teeth: pair.pinion.teeth,
-        path_length: crack.path_length,
-    };
     if raw.len() > MAX_SWEEPS {
         return Err(ctx.err(
             &format!("sweeps[{MAX_SWEEPS}]"),
@@ -100,6 +97,13 @@ pub(super) fn convert_sweeps(
                 ),
             ));
         }
+        let own = sweep_params(ctx, s, &base, params)?;
+        let pair = own.as_ref().map_or(pair, |p| &p.pair);
+        let cx = SweepCx {
+            ctx,
+            teeth: pair.pinion.teeth,
+            path_length: crack.path_length,
+        };
         let mut axes = Vec::new();
         let (label, x_label, cases) = if let Some(sc) = &s.single_crack {
             single_crack(&cx, sc, &format!("{base}.single_crack"))?
@@ -132,9 +136,55 @@ pub(super) fn convert_sweeps(
             x_label: s.x_label.clone().unwrap_or(x_label),
             cases,
             axes,
+            params: own.map(Arc::new),
         });
     }
     Ok(out)
+}
+
+/// A sweep's own `gear_pair` and `model`, merged over the experiment's and checked like them
+/// (errors at `sweeps[i].gear_pair.…`); None when the sweep sets neither.
+fn sweep_params(
+    ctx: &Locator,
+    s: &RawSweep,
+    base: &str,
+    params: &RawParams,
+) -> Result<Option<SweepParams>, InputError> {
+    if s.gear_pair.is_none() && s.model.is_none() {
+        return Ok(None);
+    }
+    let raw_model = s.model.clone().merge(params.model.clone());
+    let root_fillet = raw_model
+        .as_ref()
+        .and_then(|m| m.root_fillet)
+        .unwrap_or(RootFillet::Circular);
+    let raw_pair = s.gear_pair.clone().merge(params.gear_pair.clone());
+    let pair = convert_pair(
+        ctx,
+        raw_pair.unwrap_or_default(),
+        root_fillet,
+        &format!("{base}.gear_pair"),
+    )?;
+    let model = convert_model(ctx, raw_model.unwrap_or_default(), &format!("{base}.model"))?;
+    let operating = convert_operating(ctx, params.operating.clone().unwrap_or_default(), &pair)
+        .map_err(|e| {
+            ctx.err(
+                &format!("{base}.gear_pair"),
+                format!(
+                    "with this sweep's pair {}/{}: `{}`: {}",
+                    pair.pinion.teeth,
+                    pair.gear.teeth,
+                    e.field.clone().unwrap_or_default(),
+                    e.message
+                ),
+                e.hint.clone(),
+            )
+        })?;
+    Ok(Some(SweepParams {
+        pair,
+        model,
+        operating,
+    }))
 }
 
 /// One tooth with a growing crack (paper Table 2).

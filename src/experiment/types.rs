@@ -79,6 +79,18 @@ pub struct Sweep {
     pub cases: Vec<Case>,
     /// The axes of a parameter grid (`grid:` or `zip:`); empty for the other sweeps.
     pub axes: Vec<Axis>,
+    /// The sweep's own gear pair and model (`sweeps[i].gear_pair`, `sweeps[i].model`, merged
+    /// over the experiment's); None: the experiment's.
+    pub params: Option<Arc<SweepParams>>,
+}
+
+/// The gear pair and modelling choices of a sweep that overrides the experiment's, with the
+/// operating point they give (the load torque balances the sweep's ratio).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepParams {
+    pub pair: PairParams,
+    pub model: ModelOptions,
+    pub operating: OperatingParams,
 }
 
 impl Sweep {
@@ -125,10 +137,37 @@ impl Experiment {
         self.locator.err(field, message, hint)
     }
 
-    /// The operating parameters of case `case` of sweep `sweep`: its own in a grid, else the
-    /// experiment's.
+    /// The operating parameters of case `case` of sweep `sweep`: its own in a grid, else its
+    /// sweep's (see [`Self::pair_of`]), else the experiment's.
     pub fn operating_of(&self, sweep: usize, case: usize) -> &OperatingParams {
-        match &self.sweeps[sweep].cases[case].params {
+        let sw = &self.sweeps[sweep];
+        match (&sw.cases[case].params, &sw.params) {
+            (Some(p), _) => &p.operating,
+            (None, Some(p)) => &p.operating,
+            (None, None) => &self.operating,
+        }
+    }
+
+    /// The gear pair of sweep `sweep`: its own `gear_pair` merged over the experiment's, else
+    /// the experiment's.
+    pub fn pair_of(&self, sweep: usize) -> &PairParams {
+        match &self.sweeps[sweep].params {
+            Some(p) => &p.pair,
+            None => &self.pair,
+        }
+    }
+
+    /// The modelling choices of sweep `sweep` (see [`Self::pair_of`]).
+    pub fn model_of(&self, sweep: usize) -> &ModelOptions {
+        match &self.sweeps[sweep].params {
+            Some(p) => &p.model,
+            None => &self.model,
+        }
+    }
+
+    /// The operating parameters of sweep `sweep` outside grid cases (see [`Self::pair_of`]).
+    pub fn sweep_operating(&self, sweep: usize) -> &OperatingParams {
+        match &self.sweeps[sweep].params {
             Some(p) => &p.operating,
             None => &self.operating,
         }

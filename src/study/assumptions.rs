@@ -5,7 +5,7 @@ use crate::experiment::Experiment;
 use crate::format;
 use crate::params::{
     AngleRatio, CrackModel, CrackOrientation, Elasticity, FrictionLoad, InitialConditions,
-    RootAngle, RootFillet, StiffnessMethod, UncutSections,
+    ModelOptions, PairParams, RootAngle, RootFillet, StiffnessMethod, UncutSections,
 };
 use crate::results::Assumption;
 use crate::units;
@@ -13,8 +13,8 @@ use crate::units;
 /// The modelling choices the paper leaves open (decisions, docs/model.md §7), as stated in every
 /// experiment's report section.
 pub(super) fn assumptions(exp: &Experiment) -> Vec<Assumption> {
-    let mut out = crack_and_stiffness(exp);
-    out.extend(dynamics_and_signals(exp));
+    let mut out = crack_and_stiffness(&exp.pair, &exp.model);
+    out.extend(dynamics_and_signals(exp, &exp.model));
     // Shown where it is not the default, so that the shared appendix rows stay shared.
     if exp.model.stiffness_method == StiffnessMethod::FiniteElement {
         out.push(a(
@@ -22,6 +22,23 @@ pub(super) fn assumptions(exp: &Experiment) -> Vec<Assumption> {
             "finite_element",
             "Single-tooth stiffness of the chain as the paper took it: 2-D finite-element K_i = F/δ_i (centre-line deflection) at AR = i/8, sixth-degree fit of K_i/K_max against AR, Hertz added as a constant; pinion and gear both by FE (docs/model.md §3.5).",
         ));
+    }
+    // a sweep's own pair and model: the rows that differ from the experiment's
+    for (i, sw) in exp.sweeps.iter().enumerate() {
+        let Some(p) = &sw.params else { continue };
+        let mut own = crack_and_stiffness(&p.pair, &p.model);
+        own.extend(dynamics_and_signals(exp, &p.model));
+        for row in own {
+            if !out
+                .iter()
+                .any(|r| (&r.field, &r.value, &r.meaning) == (&row.field, &row.value, &row.meaning))
+            {
+                out.push(Assumption {
+                    field: format!("sweeps[{i}].{}", row.field),
+                    ..row
+                });
+            }
+        }
     }
     out
 }
@@ -35,8 +52,7 @@ fn a(field: &str, value: &str, meaning: &str) -> Assumption {
 }
 
 /// Crack, tooth and stiffness choices (docs/model.md §1–§3).
-fn crack_and_stiffness(exp: &Experiment) -> Vec<Assumption> {
-    let m = &exp.model;
+fn crack_and_stiffness(pair: &PairParams, m: &ModelOptions) -> Vec<Assumption> {
     vec![
         a(
             "model.crack_model",
@@ -87,25 +103,25 @@ fn crack_and_stiffness(exp: &Experiment) -> Vec<Assumption> {
         ),
         a(
             "model.root_fillet",
-            match exp.pair.root_fillet {
+            match pair.root_fillet {
                 RootFillet::Circular => "circular",
                 RootFillet::RackGenerated => "rack_generated",
             },
-            &match exp.pair.root_fillet {
+            &match pair.root_fillet {
                 RootFillet::Circular => format!(
                     "Circular root fillet of radius ρ_f (the paper's assumption): on a radial flank below the base circle while r_t < r_b (up to Z = {} here), else tangent to the involute itself (docs/model.md §1.2).",
                     crate::geometry::max_teeth_with_radial_flank(
-                        exp.pair.module,
-                        exp.pair.pressure_angle,
-                        exp.pair.addendum_coefficient + exp.pair.clearance_coefficient,
-                        exp.pair.pinion.profile_shift,
-                        exp.pair.pinion.fillet_radius
+                        pair.module,
+                        pair.pressure_angle,
+                        pair.addendum_coefficient + pair.clearance_coefficient,
+                        pair.pinion.profile_shift,
+                        pair.pinion.fillet_radius
                     )
                     .map_or("—".to_string(), |z| z.to_string())
                 ),
                 RootFillet::RackGenerated => format!(
                     "Trochoid fillet cut by a rack of tip radius {} m, with undercut where it occurs (docs/model.md §1.2).",
-                    format::num(exp.pair.rack_tip_radius_coefficient)
+                    format::num(pair.rack_tip_radius_coefficient)
                 ),
             },
         ),
@@ -113,8 +129,7 @@ fn crack_and_stiffness(exp: &Experiment) -> Vec<Assumption> {
 }
 
 /// Dynamics, simulation and signal choices (docs/model.md §4).
-fn dynamics_and_signals(exp: &Experiment) -> Vec<Assumption> {
-    let m = &exp.model;
+fn dynamics_and_signals(exp: &Experiment, m: &ModelOptions) -> Vec<Assumption> {
     vec![
         a(
             "model.friction_load",

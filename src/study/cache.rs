@@ -202,6 +202,10 @@ impl<'a> CaseKeys<'a> {
             noise_case_key(s, c),
             c == 0
         ));
+        // a sweep's own pair and model (never the cases of another pair)
+        if let Some(p) = &sweep.params {
+            h.update(format!("sweep pair {p:?}\n"));
+        }
         hex(&h.finalize())
     }
 }

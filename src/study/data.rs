@@ -8,23 +8,22 @@ use super::cache::{CaseCache, CaseKeys};
 use super::error::StudyError;
 use super::metric::{Metric, MetricSource, Quantity, ScalarMetric, SignalKind};
 use super::needs::Needs;
+use super::pairs::Pairs;
+pub use super::signals::StageCpu;
+use super::signals::{Buffers, CaseCx, CaseOut, Simulated, SweepRef, analyzers, thread_cpu_ns};
 pub use super::states::DistinctStates;
-pub use super::summary::{CaseSummary, SignalCase, SignalSummary, case_indicators, noise_case_key};
+pub use super::summary::{CaseSummary, SignalCase, case_indicators, noise_case_key};
 use crate::contact::{self, ContactAnalysis, Fig5Cases, Fig5Study};
 use crate::dynamics;
 use crate::experiment::Experiment;
 use crate::fe::tooth::{FeToothModel, MeshSettings};
-use crate::params::StiffnessMethod;
-use crate::signal::indicators::{self, Indicators};
-use crate::signal::noise::{self, NoisyCase};
-use crate::signal::spectrum::{FftBuffers, MinProminence, Spectrum, SpectrumAnalyzer};
+use crate::params::{ModelOptions, PairParams, StiffnessMethod};
+use crate::signal::noise;
 use crate::stiffness::{FittedTeeth, MeshStiffness, PairTableCache, StiffnessModel};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::f64::consts::PI;
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, OnceLock};
-use std::time::Duration;
 
 /// Angular samples per revolution used for K_T statistics and stiffness figures (0.01°).
 pub const KT_SAMPLES: usize = 36_000;
@@ -76,20 +75,23 @@ impl StiffnessCase {
 /// once (docs/model.md §3.5); `None` with the potential-energy method.
 fn fe_fits(
     exp: &Experiment,
+    pairs: &Pairs,
+    k: usize,
     model: &StiffnessModel,
     states: &DistinctStates,
 ) -> Result<Option<FittedTeeth>, StudyError> {
-    if exp.model.stiffness_method != StiffnessMethod::FiniteElement {
+    if pairs.model(exp, k).stiffness_method != StiffnessMethod::FiniteElement {
         return Ok(None);
     }
     let lengths: Vec<f64> = states
         .first
         .iter()
+        .filter(|&&(sw, _)| pairs.of_sweep[sw] == k)
         .flat_map(|&(sw, c)| exp.sweeps[sw].cases[c].cracks.lengths.iter().copied())
         .collect();
     let fe = FeToothModel::new(
         model,
-        &exp.pair,
+        pairs.pair(exp, k),
         &exp.crack_path,
         exp.operating.input_torque,
         MeshSettings::converged(),
@@ -113,70 +115,14 @@ impl Shard {
     }
 }
 
-/// CPU time (the working threads' own, summed) of the simulations and of the signal stage: on
-/// a shared machine the wall time of a stage counts the time other processes take.
-#[derive(Debug, Default)]
-pub struct StageCpu {
-    dynamics: AtomicU64,
-    signals: AtomicU64,
-}
-
-/// The calling thread's CPU time (ns).
-fn thread_cpu_ns() -> u64 {
-    let t = rustix::time::clock_gettime(rustix::time::ClockId::ThreadCPUTime);
-    (t.tv_sec as u64).saturating_mul(1_000_000_000) + t.tv_nsec as u64
-}
-
-impl StageCpu {
-    fn add(counter: &AtomicU64, since: u64) {
-        counter.fetch_add(thread_cpu_ns().saturating_sub(since), Ordering::Relaxed);
-    }
-    pub fn dynamics(&self) -> Duration {
-        Duration::from_nanos(self.dynamics.load(Ordering::Relaxed))
-    }
-    pub fn signals(&self) -> Duration {
-        Duration::from_nanos(self.signals.load(Ordering::Relaxed))
-    }
-}
-
-/// One simulated crack state: its response's scalars and its clean signal.
-struct Simulated {
-    mesh_force_min: f64,
-    mesh_force_max: f64,
-    contact_loss: bool,
-    clean: Arc<Vec<f64>>,
-}
-
-/// The noise reference of a sweep's healthy case (case 0, or in a parameter grid the healthy
-/// case of one operating point): its clean signal with σ of n₂, and the RMS of its own noisy
-/// signals (the indicators of every case it references are taken against them).
-struct SweepRef<'c> {
-    healthy: noise::HealthySignal<'c>,
-    rms_original: Option<f64>,
-    rms_residual: Option<f64>,
-}
-
-/// Per-thread working memory of the signal stage.
-#[derive(Default)]
-struct Buffers {
-    original: Vec<f64>,
-    residual: Vec<f64>,
-    fft: FftBuffers,
-    amplitude: Vec<f64>,
-}
-
-/// What the analysis of one case produced.
-struct CaseOut {
-    sweep: usize,
-    case: usize,
-    summary: CaseSummary,
-    kept: Option<SignalCase>,
-}
-
 /// All computed data of one experiment.
 pub struct StudyData<'a> {
     pub exp: &'a Experiment,
-    pub model: Option<StiffnessModel>,
+    /// The pair and model of each sweep (a sweep's own `gear_pair`, `model`).
+    pub pairs: Pairs,
+    /// The stiffness model of each configuration of [`Self::pairs`] (empty when the experiment
+    /// needs no stiffness).
+    pub models: Vec<StiffnessModel>,
     /// `stiffness[sweep][case]`: kept for experiments without dynamics and for those whose
     /// outputs read K_T ([`Needs::stiffness_cases`]); empty otherwise.
     pub stiffness: Vec<Vec<StiffnessCase>>,
@@ -192,10 +138,11 @@ pub struct StudyData<'a> {
     /// Cases analysed here (not taken from the cache).
     pub computed: usize,
     pub cpu: StageCpu,
-    /// Contact analyses by steps per revolution, in the order asked (paper Fig. 4).
-    pub contacts: Vec<(u32, ContactAnalysis)>,
-    /// Fig. 5 studies, in the order asked.
-    pub ratio_studies: Vec<(Fig5Cases, Fig5Study)>,
+    /// Contact analyses by configuration and steps per revolution, in the order asked (paper
+    /// Fig. 4).
+    pub contacts: Vec<(usize, u32, ContactAnalysis)>,
+    /// Fig. 5 studies by configuration, in the order asked.
+    pub ratio_studies: Vec<(usize, Fig5Cases, Fig5Study)>,
     /// The indicators under re-drawn noise seeds, drawn when a claim asks.
     pub noise_band: super::noise_band::NoiseBand,
 }
@@ -206,7 +153,8 @@ impl<'a> StudyData<'a> {
     pub fn new(exp: &'a Experiment, needs: &Needs) -> Result<Self, StudyError> {
         let mut data = Self {
             exp,
-            model: None,
+            pairs: Pairs::of(exp),
+            models: Vec::new(),
             stiffness: Vec::new(),
             summaries: Vec::new(),
             kept: HashMap::new(),
@@ -218,38 +166,35 @@ impl<'a> StudyData<'a> {
             ratio_studies: Vec::new(),
             noise_band: super::noise_band::NoiseBand::new(exp.sweeps.len()),
         };
-        let err = |e: contact::ContactError| StudyError::Contact(e.to_string());
-        for &(_, steps) in &needs.contacts {
-            if data.contacts.iter().all(|(s, _)| *s != steps) {
-                let a = contact::analyse_contacts(&exp.pair, steps as usize).map_err(err)?;
-                data.contacts.push((steps, a));
-            }
-        }
-        for cases in &needs.ratio_studies {
-            if data.ratio_studies.iter().all(|(c, _)| c != cases) {
-                let study = contact::fig5_study(&exp.pair, cases).map_err(err)?;
-                data.ratio_studies.push((cases.clone(), study));
-            }
-        }
+        data.contact_analyses(needs)?;
         if !needs.stiffness {
             return Ok(data);
         }
-        let model = StiffnessModel::new(&exp.pair, &exp.crack_path, &exp.model)?;
+        data.models = (0..data.pairs.len())
+            .map(|k| {
+                let (pair, model) = (data.pairs.pair(exp, k), data.pairs.model(exp, k));
+                StiffnessModel::new(pair, &exp.crack_path, model)
+            })
+            .collect::<Result<_, _>>()?;
         // each distinct crack state once (pair tables shared through the cache)
         let states = DistinctStates::of(exp);
-        let fits = fe_fits(exp, &model, &states)?;
+        let fits = (0..data.pairs.len())
+            .map(|k| fe_fits(exp, &data.pairs, k, &data.models[k], &states))
+            .collect::<Result<Vec<_>, _>>()?;
         // FE-fitted teeth are tabulated here; the streamed path tabulates PEM states per batch
-        if needs.stiffness_cases || !needs.dynamics || fits.is_some() {
-            let mut cache = PairTableCache::new();
+        if needs.stiffness_cases || !needs.dynamics || fits.iter().any(Option::is_some) {
+            let mut caches = vec![PairTableCache::new(); data.pairs.len()];
             let points = exp.simulation.stiffness_grid_points;
             let cases: Vec<StiffnessCase> = states
                 .first
                 .iter()
                 .map(|&(sw, c)| {
+                    let k = data.pairs.of_sweep[sw];
+                    let (model, cache) = (&data.models[k], &mut caches[k]);
                     let cracks = &exp.sweeps[sw].cases[c].cracks;
-                    let mesh = match &fits {
-                        Some(f) => model.mesh_stiffness_fitted(cracks, points, &mut cache, f)?,
-                        None => model.mesh_stiffness(cracks, points, &mut cache)?,
+                    let mesh = match &fits[k] {
+                        Some(f) => model.mesh_stiffness_fitted(cracks, points, cache, f)?,
+                        None => model.mesh_stiffness(cracks, points, cache)?,
                     };
                     Ok(StiffnessCase::new(Arc::new(mesh)))
                 })
@@ -260,8 +205,34 @@ impl<'a> StudyData<'a> {
                 .map(|row| row.iter().map(|&i| cases[i].clone()).collect())
                 .collect();
         }
-        data.model = Some(model);
         Ok(data)
+    }
+
+    /// The contact analyses and Fig. 5 studies the outputs and claims ask for, each of its
+    /// configuration's pair, each once.
+    fn contact_analyses(&mut self, needs: &Needs) -> Result<(), StudyError> {
+        let exp = self.exp;
+        let err = |e: contact::ContactError| StudyError::Contact(e.to_string());
+        for &(_, sweep, steps) in &needs.contacts {
+            let k = self.pairs.at(sweep);
+            if self.contacts.iter().all(|(q, s, _)| (*q, *s) != (k, steps)) {
+                let pair = self.pairs.pair(exp, k);
+                let a = contact::analyse_contacts(pair, steps as usize).map_err(err)?;
+                self.contacts.push((k, steps, a));
+            }
+        }
+        for (sweep, cases) in &needs.ratio_studies {
+            let k = self.pairs.at(*sweep);
+            if self
+                .ratio_studies
+                .iter()
+                .all(|(q, c, _)| *q != k || c != cases)
+            {
+                let study = contact::fig5_study(self.pairs.pair(exp, k), cases).map_err(err)?;
+                self.ratio_studies.push((k, cases.clone(), study));
+            }
+        }
+        Ok(())
     }
 
     /// Simulates, analyses and reduces every case the shard owns, streaming: the distinct crack
@@ -283,56 +254,21 @@ impl<'a> StudyData<'a> {
         let exp = self.exp;
         let states = DistinctStates::simulations(exp);
         let users = states.users();
-        let mut summaries: Vec<Vec<Option<CaseSummary>>> = exp
-            .sweeps
-            .iter()
-            .map(|sw| vec![None; sw.cases.len()])
-            .collect();
         // what the cache holds; the states and sweep references still to compute
         let keys = cache.map(|_| CaseKeys::new(exp, needs));
-        let mut todo = vec![false; states.first.len()];
-        let mut need_ref = vec![false; exp.sweeps.len()];
-        for (state, list) in users.iter().enumerate() {
-            if !shard.owns(state) {
-                continue;
-            }
-            for &(s, c) in list {
-                let hit = match (cache, &keys) {
-                    (Some(cache), Some(k)) if needs.keeps(s, c).is_none() => {
-                        cache.get(&k.key(s, c))
-                    }
-                    _ => None,
-                };
-                match hit {
-                    Some(summary) => {
-                        summaries[s][c] = Some(summary);
-                        tick();
-                    }
-                    None => {
-                        todo[state] = true;
-                        need_ref[s] = true;
-                    }
-                }
-            }
-        }
+        let todo = Todo::of(exp, needs, shard, &users, cache.zip(keys.as_ref()), tick);
+        let Todo {
+            mut summaries,
+            states: todo,
+            need_ref,
+        } = todo;
         if !todo.contains(&true) {
             // everything from the cache, or a shard without cases
             self.summaries = summaries;
             return Ok(());
         }
         let missing = |s: usize, c: usize| summaries[s][c].is_none();
-        // pair tables of the healthy teeth shared by every batch
-        let mut base_cache = PairTableCache::new();
-        if self.stiffness.is_empty() {
-            let model = self.model()?;
-            let points = exp.simulation.stiffness_grid_points;
-            let z = exp.pair.pinion.teeth;
-            model.mesh_stiffness(
-                &crate::params::CrackState::healthy(z),
-                points,
-                &mut base_cache,
-            )?;
-        }
+        let base_caches = self.base_caches()?;
         // the healthy references (case 0 of every sweep with a case to compute; in a parameter
         // grid, the healthy case of every operating point), then every reference case
         let reference = |s: usize, c: usize| exp.sweeps[s].cases[c].reference;
@@ -348,29 +284,9 @@ impl<'a> StudyData<'a> {
             ref_cases.iter().map(|&(s, c)| states.index[s][c]).collect();
         healthy_states.sort_unstable();
         healthy_states.dedup();
-        let simulated = self.simulate_states(&healthy_states, &states, &base_cache)?;
-        // one FFT plan per record length and sample rate (the experiment's first)
-        let mut analyzers: Vec<SpectrumAnalyzer> = Vec::new();
+        let simulated = self.simulate_states(&healthy_states, &states, &base_caches)?;
         let n = simulated.first().map_or(0, |s| s.clean.len());
-        let mut plans = vec![(n, exp.simulation.sample_rate)];
-        for (s, sw) in exp.sweeps.iter().enumerate() {
-            for c in (0..sw.cases.len()).filter(|&c| sw.cases[c].params.is_some()) {
-                let sim = exp.simulation_of(s, c);
-                let per_rev = (sim.sample_rate / exp.operating_of(s, c).shaft_frequency).round();
-                let kept = per_rev as usize * sim.kept_revolutions as usize;
-                plans.push((kept, sim.sample_rate));
-            }
-        }
-        for (n, fs) in plans {
-            if !analyzers
-                .iter()
-                .any(|a| a.len() == n && a.fs().to_bits() == fs.to_bits())
-            {
-                analyzers.push(
-                    SpectrumAnalyzer::new(n, fs).map_err(|e| StudyError::Signal(e.to_string()))?,
-                );
-            }
-        }
+        let analyzers = analyzers(exp, n)?;
         let cx = CaseCx {
             exp,
             needs,
@@ -386,17 +302,8 @@ impl<'a> StudyData<'a> {
             let k = healthy_states
                 .binary_search(&state)
                 .map_err(|_| StudyError::Internal("healthy reference not simulated".into()))?;
-            let healthy = noise::HealthySignal::new(&simulated[k].clean, cx.snr(s, c))
-                .map_err(|e| StudyError::Signal(e.to_string()))?;
-            let (out, rms) = cx.case(s, c, &simulated[k], &healthy, None, &mut bufs)?;
-            refs.insert(
-                (s, c),
-                SweepRef {
-                    healthy,
-                    rms_original: rms[0],
-                    rms_residual: rms[1],
-                },
-            );
+            let (out, r) = cx.reference_case(s, c, &simulated[k], &mut bufs)?;
+            refs.insert((s, c), r);
             if shard.owns(state) && missing(s, c) {
                 tick();
                 outs.push(out);
@@ -432,7 +339,7 @@ impl<'a> StudyData<'a> {
             .map_init(
                 Buffers::default,
                 |b, chunk| -> Result<Vec<CaseOut>, StudyError> {
-                    let sims = self.simulate_states(chunk, &states, &base_cache)?;
+                    let sims = self.simulate_states(chunk, &states, &base_caches)?;
                     let mut out = Vec::new();
                     for (&state, sim) in chunk.iter().zip(&sims) {
                         for &(s, c) in users[state].iter().filter(|&&(s, c)| missing(s, c)) {
@@ -446,8 +353,21 @@ impl<'a> StudyData<'a> {
             )
             .collect::<Result<_, _>>()?;
         self.simulations += healthy_states.len() + rest.len();
-        for o in outs.into_iter().chain(batches.into_iter().flatten()) {
-            if let (Some(cache), Some(k)) = (cache, &keys) {
+        let computed = outs.into_iter().chain(batches.into_iter().flatten());
+        self.store(computed, &mut summaries, cache.zip(keys.as_ref()));
+        self.summaries = summaries;
+        Ok(())
+    }
+
+    /// Keeps the computed cases' summaries (and the cache's copies) and kept signals.
+    fn store(
+        &mut self,
+        computed: impl Iterator<Item = CaseOut>,
+        summaries: &mut [Vec<Option<CaseSummary>>],
+        cache: Option<(&CaseCache, &CaseKeys)>,
+    ) {
+        for o in computed {
+            if let Some((cache, k)) = cache {
                 cache.put(&k.key(o.sweep, o.case), &o.summary);
             }
             summaries[o.sweep][o.case] = Some(o.summary);
@@ -456,39 +376,58 @@ impl<'a> StudyData<'a> {
                 self.kept.insert((o.sweep, o.case), k);
             }
         }
-        self.summaries = summaries;
-        Ok(())
+    }
+
+    /// Pair tables of the healthy teeth of every configuration a sweep uses, shared by every
+    /// batch (empty caches when the kept stiffness cases serve the simulations).
+    fn base_caches(&self) -> Result<Vec<PairTableCache>, StudyError> {
+        let mut caches = vec![PairTableCache::new(); self.pairs.len()];
+        if !self.stiffness.is_empty() {
+            return Ok(caches);
+        }
+        let points = self.exp.simulation.stiffness_grid_points;
+        for (k, cache) in caches.iter_mut().enumerate() {
+            if !self.pairs.of_sweep.contains(&k) {
+                continue;
+            }
+            let z = self.pairs.pair(self.exp, k).pinion.teeth;
+            let healthy = crate::params::CrackState::healthy(z);
+            self.model_of(k)?.mesh_stiffness(&healthy, points, cache)?;
+        }
+        Ok(caches)
     }
 
     /// Simulates the given distinct states (one batch of SIMD lanes per [`dynamics::LANES`]
-    /// states), their stiffness from the kept cases or tabulated here and dropped after.
+    /// states), their stiffness from the kept cases or tabulated here and dropped after; each
+    /// state with its sweep's pair and model.
     fn simulate_states(
         &self,
         chunk: &[usize],
         states: &DistinctStates,
-        base_cache: &PairTableCache,
+        base_caches: &[PairTableCache],
     ) -> Result<Vec<Simulated>, StudyError> {
         let exp = self.exp;
         if chunk.len() > dynamics::LANES {
             return chunk
                 .par_chunks(dynamics::LANES)
-                .map(|c| self.simulate_states(c, states, base_cache))
+                .map(|c| self.simulate_states(c, states, base_caches))
                 .collect::<Result<Vec<_>, _>>()
                 .map(|v| v.into_iter().flatten().collect());
         }
         let start = thread_cpu_ns();
         let meshes: Vec<Arc<MeshStiffness>> = if self.stiffness.is_empty() {
-            let model = self.model()?;
-            let mut cache = base_cache.clone();
+            let mut caches: Vec<Option<PairTableCache>> = vec![None; base_caches.len()];
             chunk
                 .iter()
                 .map(|&i| {
                     let (s, c) = states.first[i];
+                    let k = self.pairs.of_sweep[s];
+                    let cache = caches[k].get_or_insert_with(|| base_caches[k].clone());
                     let cracks = &exp.sweeps[s].cases[c].cracks;
-                    Ok(Arc::new(model.mesh_stiffness(
+                    Ok(Arc::new(self.model_of(k)?.mesh_stiffness(
                         cracks,
                         exp.simulation.stiffness_grid_points,
-                        &mut cache,
+                        cache,
                     )?))
                 })
                 .collect::<Result<_, StudyError>>()?
@@ -507,10 +446,10 @@ impl<'a> StudyData<'a> {
             .map(|(m, &i)| {
                 let (s, c) = states.first[i];
                 dynamics::Case {
-                    pair: &exp.pair,
+                    pair: exp.pair_of(s),
                     op: exp.operating_of(s, c),
                     sim: exp.simulation_of(s, c),
-                    opts: &exp.model,
+                    opts: exp.model_of(s),
                     stiffness: m,
                 }
             })
@@ -537,11 +476,46 @@ impl<'a> StudyData<'a> {
         sims
     }
 
-    /// The stiffness model (when the experiment needs stiffness).
+    /// The stiffness model of the experiment's own pair and model (when the experiment needs
+    /// stiffness).
     pub fn model(&self) -> Result<&StiffnessModel, StudyError> {
-        self.model
-            .as_ref()
+        self.model_of(0)
+    }
+
+    /// The stiffness model of configuration `k` of [`Self::pairs`].
+    pub fn model_of(&self, k: usize) -> Result<&StiffnessModel, StudyError> {
+        self.models
+            .get(k)
             .ok_or_else(|| StudyError::Internal("stiffness model not built".into()))
+    }
+
+    /// The stiffness model an output reads: its `sweep`'s, else the experiment's.
+    pub fn model_at(&self, sweep: Option<usize>) -> Result<&StiffnessModel, StudyError> {
+        self.model_of(self.pairs.at(sweep))
+    }
+
+    /// The gear pair an output reads: its `sweep`'s, else the experiment's.
+    pub fn pair_at(&self, sweep: Option<usize>) -> &'a PairParams {
+        sweep.map_or(&self.exp.pair, |s| self.exp.pair_of(s))
+    }
+
+    /// The modelling choices an output reads: its `sweep`'s, else the experiment's.
+    pub fn opts_at(&self, sweep: Option<usize>) -> &'a ModelOptions {
+        sweep.map_or(&self.exp.model, |s| self.exp.model_of(s))
+    }
+
+    /// `, <sweep label> Zp/Zg` for an output of a sweep's pair, empty for the experiment's.
+    pub fn pair_label(&self, sweep: Option<usize>) -> String {
+        match sweep {
+            Some(s) => {
+                let p = self.exp.pair_of(s);
+                format!(
+                    ", {}: {}/{}",
+                    self.exp.sweeps[s].label, p.pinion.teeth, p.gear.teeth
+                )
+            }
+            None => String::new(),
+        }
     }
 
     /// The summary of a case (None when it was not computed).
@@ -558,21 +532,32 @@ impl<'a> StudyData<'a> {
         })
     }
 
-    /// The contact analysis at `steps` per revolution.
-    pub fn contact(&self, steps: u32) -> Result<&ContactAnalysis, StudyError> {
+    /// The contact analysis at `steps` per revolution of the pair of `sweep` (None: the
+    /// experiment's).
+    pub fn contact(
+        &self,
+        sweep: Option<usize>,
+        steps: u32,
+    ) -> Result<&ContactAnalysis, StudyError> {
+        let k = self.pairs.at(sweep);
         self.contacts
             .iter()
-            .find(|(s, _)| *s == steps)
-            .map(|(_, a)| a)
+            .find(|(q, s, _)| (*q, *s) == (k, steps))
+            .map(|(_, _, a)| a)
             .ok_or_else(|| StudyError::Internal(format!("no contact analysis at {steps} steps")))
     }
 
-    /// The Fig. 5 study of `cases`.
-    pub fn ratio_study(&self, cases: &Fig5Cases) -> Result<&Fig5Study, StudyError> {
+    /// The Fig. 5 study of `cases` of the pair of `sweep` (None: the experiment's).
+    pub fn ratio_study(
+        &self,
+        sweep: Option<usize>,
+        cases: &Fig5Cases,
+    ) -> Result<&Fig5Study, StudyError> {
+        let k = self.pairs.at(sweep);
         self.ratio_studies
             .iter()
-            .find(|(c, _)| c == cases)
-            .map(|(_, s)| s)
+            .find(|(q, c, _)| *q == k && c == cases)
+            .map(|(_, _, s)| s)
             .ok_or_else(|| StudyError::Internal("no contact ratio study of these cases".into()))
     }
 
@@ -582,158 +567,54 @@ impl<'a> StudyData<'a> {
     }
 }
 
-/// The inputs of the per-case signal stage.
-struct CaseCx<'x> {
-    exp: &'x Experiment,
-    needs: &'x Needs,
-    /// One FFT plan per record length and sample rate.
-    analyzers: &'x [SpectrumAnalyzer],
-    peak_bands: &'x [[f64; 2]],
-    cpu: &'x StageCpu,
+/// What a shard still computes: the summaries found in the cache, the distinct states with a
+/// case to compute and the sweeps whose reference that needs.
+struct Todo {
+    summaries: Vec<Vec<Option<CaseSummary>>>,
+    states: Vec<bool>,
+    need_ref: Vec<bool>,
 }
 
-impl CaseCx<'_> {
-    /// The SNR of the noise step: `snr_db: .inf` means no noise (docs/experiments.md): at the
-    /// largest finite SNR, 10^(SNR/10) overflows, σ = 0 and the noise step adds exactly zero.
-    fn snr(&self, s: usize, c: usize) -> f64 {
-        match self.exp.simulation_of(s, c).snr_db {
-            f64::INFINITY => f64::MAX,
-            snr => snr,
-        }
-    }
-
-    /// Noise, residual, indicators and (where asked) spectra of case `c` of sweep `s`, reduced
-    /// to its summary (docs/model.md §4.8, §5). `against` is None for the sweep's reference
-    /// case 0, whose indicators use its own RMS; the RMS of its noisy original and residual is
-    /// returned.
-    fn case(
-        &self,
-        s: usize,
-        c: usize,
-        sim: &Simulated,
-        healthy: &noise::HealthySignal<'_>,
-        against: Option<&SweepRef<'_>>,
-        b: &mut Buffers,
-    ) -> Result<(CaseOut, [Option<f64>; 2]), StudyError> {
-        let start = thread_cpu_ns();
-        let exp = self.exp;
-        let signal_err = |e: &dyn std::fmt::Display| StudyError::Signal(e.to_string());
-        let x = &sim.clean;
-        let fs = exp.simulation_of(s, c).sample_rate;
-        let analyzer = self
-            .analyzers
-            .iter()
-            .find(|a| a.len() == x.len() && a.fs().to_bits() == fs.to_bits())
-            .ok_or_else(|| StudyError::Internal(format!("no FFT plan for {} samples", x.len())))?;
-        let info = noise::noisy_case_into(
-            x,
-            healthy,
-            self.snr(s, c),
-            exp.simulation_of(s, c).seed,
-            noise_case_key(s, c),
-            &mut b.original,
-            &mut b.residual,
-        )
-        .map_err(|e| signal_err(&e))?;
-        let (ind_o, ind_r, rms) = match against {
-            None => (
-                indicators::reference_indicators(&b.original).ok(),
-                indicators::reference_indicators(&b.residual).ok(),
-                [
-                    indicators::rms(&b.original).ok(),
-                    indicators::rms(&b.residual).ok(),
-                ],
-            ),
-            Some(r) => {
-                let ind = |x: &[f64], rms_h: Option<f64>| {
-                    rms_h.and_then(|h| indicators::indicators(x, h).ok())
-                };
-                (
-                    ind(&b.original, r.rms_original),
-                    ind(&b.residual, r.rms_residual),
-                    [None, None],
-                )
-            }
-        };
-        let keep = self.needs.keeps(s, c);
-        let with_spectra = self.needs.spectra || keep == Some(true);
-        let band = exp.analysis.spectrum_band;
-        let shaft = exp.operating_of(s, c).shaft_frequency;
-        let prominence = MinProminence::RelativeToBandMax(exp.analysis.peak_prominence_ratio);
-        let mut spectrum = |v: &[f64],
-                            ind: Option<Indicators>|
-         -> Result<(SignalSummary, Option<Spectrum>), StudyError> {
-            let mut summary = SignalSummary {
-                indicators: ind,
-                band_peak: None,
-                peak_counts: Vec::new(),
-            };
-            if !with_spectra {
-                return Ok((summary, None));
-            }
-            analyzer
-                .amplitude_into(v, &mut b.fft, &mut b.amplitude)
-                .map_err(|e| signal_err(&e))?;
-            let spec = Spectrum {
-                n: analyzer.len(),
-                fs: analyzer.fs(),
-                amplitude: std::mem::take(&mut b.amplitude),
-            };
-            summary.band_peak = spec
-                .band_peak(band[0], band[1])
-                .map(|p| (p.amplitude, p.frequency));
-            summary.peak_counts = self
-                .peak_bands
+impl Todo {
+    fn of(
+        exp: &Experiment,
+        needs: &Needs,
+        shard: Shard,
+        users: &[Vec<(usize, usize)>],
+        cache: Option<(&CaseCache, &CaseKeys)>,
+        tick: &(dyn Fn() + Sync),
+    ) -> Self {
+        let mut t = Todo {
+            summaries: exp
+                .sweeps
                 .iter()
-                .map(|pb| spec.harmonic_peaks(shaft, pb[0], pb[1], prominence).len())
-                .collect();
-            if keep == Some(true) {
-                Ok((summary, Some(spec)))
-            } else {
-                b.amplitude = spec.amplitude;
-                Ok((summary, None))
+                .map(|sw| vec![None; sw.cases.len()])
+                .collect(),
+            states: vec![false; users.len()],
+            need_ref: vec![false; exp.sweeps.len()],
+        };
+        for (state, list) in users.iter().enumerate() {
+            if !shard.owns(state) {
+                continue;
             }
-        };
-        let (original, spectrum_original) = spectrum(&b.original, ind_o)?;
-        let (residual, spectrum_residual) = spectrum(&b.residual, ind_r)?;
-        let (lo, hi) = x
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-                (a.min(v), b.max(v))
-            });
-        let summary = CaseSummary {
-            mesh_force_min: sim.mesh_force_min,
-            mesh_force_max: sim.mesh_force_max,
-            contact_loss: sim.contact_loss,
-            clean_rms: (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt(),
-            clean_half_range: 0.5 * (hi - lo),
-            original,
-            residual,
-        };
-        let kept = keep.map(|_| SignalCase {
-            clean: x.clone(),
-            noisy: NoisyCase {
-                original: b.original.clone(),
-                residual: b.residual.clone(),
-                seed: info.seed,
-                stream_case: info.stream_case,
-                stream_healthy: info.stream_healthy,
-                sigma_case: info.sigma_case,
-                sigma_healthy: info.sigma_healthy,
-            },
-            spectrum_original,
-            spectrum_residual,
-        });
-        StageCpu::add(&self.cpu.signals, start);
-        Ok((
-            CaseOut {
-                sweep: s,
-                case: c,
-                summary,
-                kept,
-            },
-            rms,
-        ))
+            for &(s, c) in list {
+                let hit = match cache {
+                    Some((cache, k)) if needs.keeps(s, c).is_none() => cache.get(&k.key(s, c)),
+                    _ => None,
+                };
+                match hit {
+                    Some(summary) => {
+                        t.summaries[s][c] = Some(summary);
+                        tick();
+                    }
+                    None => {
+                        t.states[state] = true;
+                        t.need_ref[s] = true;
+                    }
+                }
+            }
+        }
+        t
     }
 }
 
@@ -820,14 +701,14 @@ impl MetricSource for StudyData<'_> {
 
     /// The experiment's scalars: from the first contact analysis and Fig. 5 study asked for.
     fn scalar(&self, metric: ScalarMetric) -> Option<f64> {
-        let ratio = || self.contacts.first().map(|(_, a)| &a.ratio);
+        let ratio = || self.contacts.first().map(|(_, _, a)| &a.ratio);
         match metric {
             ScalarMetric::ContactRatio => ratio().map(|r| r.code),
             ScalarMetric::ContactRatioFormula => ratio().map(|r| r.formula),
             ScalarMetric::ContactRatioStudyMaxErrorPercent => self
                 .ratio_studies
                 .first()
-                .map(|(_, s)| crate::units::to_percent(s.max_relative_error())),
+                .map(|(_, _, s)| crate::units::to_percent(s.max_relative_error())),
         }
     }
 }

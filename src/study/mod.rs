@@ -13,9 +13,11 @@ mod metric;
 mod needs;
 mod noise_band;
 mod outputs;
+mod pairs;
 mod plan;
 mod preflight;
 mod shard;
+mod signals;
 mod states;
 mod summary;
 
@@ -269,50 +271,8 @@ fn flags(d: &StudyData, pair_warnings: &[String]) -> Vec<Flag> {
             message: format!("Model range (docs/model.md §8): {w}."),
         })
         .collect();
-    if let Some(m) = &d.model {
-        let mut lengths: Vec<f64> = exp
-            .sweeps
-            .iter()
-            .flat_map(|s| {
-                s.cases
-                    .iter()
-                    .flat_map(|c| c.cracks.lengths.iter().copied())
-            })
-            .filter(|&q| q > 0.0)
-            .collect();
-        lengths.sort_by(f64::total_cmp);
-        lengths.dedup();
-        let mut below = Vec::new();
-        let mut second = Vec::new();
-        for q in lengths {
-            if let Ok(v) = m.crack_validity(q) {
-                let clp = format::num(v.clp);
-                if v.tip_below_root_circle {
-                    below.push(clp.clone());
-                }
-                if v.on_second_segment {
-                    second.push(clp);
-                }
-            }
-        }
-        if !below.is_empty() {
-            out.push(Flag {
-                level: FlagLevel::Warning,
-                message: format!(
-                    "Beam-model limit (docs/model.md P12): for CLP {} % the crack tip lies below the root circle, inside the rim, where the cantilever is clamped; the fillet-foundation term ignores the crack. Treat these stiffnesses as approximate.",
-                    below.join(", ")
-                ),
-            });
-        }
-        if !second.is_empty() {
-            out.push(Flag {
-                level: FlagLevel::Warning,
-                message: format!(
-                    "Crack on its second segment (CLP {} %): the beam model leaves its validity (docs/model.md P12).",
-                    second.join(", ")
-                ),
-            });
-        }
+    for k in 0..d.models.len() {
+        out.extend(crack_flags(d, k));
     }
     for (s, row) in d.summaries.iter().enumerate() {
         let lost: Vec<String> = row
@@ -343,6 +303,63 @@ fn flags(d: &StudyData, pair_warnings: &[String]) -> Vec<Flag> {
         out.push(Flag {
             level: FlagLevel::Info,
             message: "No noise (snr_db = .inf): the healthy residual is zero, so residual indicators of the healthy case and percentage changes of the residual are undefined.".into(),
+        });
+    }
+    out
+}
+
+/// The beam-model flags of the crack states of configuration `k` (docs/model.md P12); a sweep's
+/// own pair's flags name the sweep.
+fn crack_flags(d: &StudyData, k: usize) -> Vec<Flag> {
+    let exp = d.exp;
+    let m = &d.models[k];
+    let who = d.pairs.prefix(exp, k);
+    let mut out = Vec::new();
+    let mut lengths: Vec<f64> = exp
+        .sweeps
+        .iter()
+        .enumerate()
+        .filter(|(s, _)| d.pairs.of_sweep[*s] == k)
+        .flat_map(|(_, s)| {
+            s.cases
+                .iter()
+                .flat_map(|c| c.cracks.lengths.iter().copied())
+        })
+        .filter(|&q| q > 0.0)
+        .collect();
+    lengths.sort_by(f64::total_cmp);
+    lengths.dedup();
+    let mut below = Vec::new();
+    let mut second = Vec::new();
+    for q in lengths {
+        if let Ok(v) = m.crack_validity(q) {
+            let clp = format::num(v.clp);
+            if v.tip_below_root_circle {
+                below.push(clp.clone());
+            }
+            if v.on_second_segment {
+                second.push(clp);
+            }
+        }
+    }
+    if !below.is_empty() {
+        out.push(Flag {
+            level: FlagLevel::Warning,
+            message: format!(
+                "{who}Beam-model limit (docs/model.md P12): for CLP {} % the crack tip lies below the root circle, inside the rim, where the cantilever is clamped; the fillet-foundation term ignores the crack. Treat these stiffnesses as approximate.",
+                below.join(", "),
+                who = who,
+            ),
+        });
+    }
+    if !second.is_empty() {
+        out.push(Flag {
+            level: FlagLevel::Warning,
+            message: format!(
+                "{who}Crack on its second segment (CLP {} %): the beam model leaves its validity (docs/model.md P12).",
+                second.join(", "),
+                who = who,
+            ),
         });
     }
     out

@@ -13,16 +13,20 @@ pub const DEFAULT_CONTACT_STEPS: u32 = 36_000;
 pub struct Needs {
     /// The field path of the item being asked (`outputs[2]`).
     pub(super) at: String,
+    /// The sweep whose pair and model the current item reads (its `sweep:`); None: the
+    /// experiment's.
+    pub sweep: Option<usize>,
     /// The mesh stiffness of every case and the stiffness model.
     pub stiffness: bool,
     /// The dynamic simulation and signal analysis of every case.
     pub dynamics: bool,
-    /// Contact analyses: (field of the step count, steps per revolution).
-    pub contacts: Vec<(String, u32)>,
-    /// Fig. 5 contact-ratio studies.
-    pub ratio_studies: Vec<Fig5Cases>,
-    /// Crack lengths (m) the stiffness model must represent, with the field that asks.
-    pub cracks: Vec<(String, f64)>,
+    /// Contact analyses: (field of the step count, the sweep whose pair, steps per revolution).
+    pub contacts: Vec<(String, Option<usize>, u32)>,
+    /// Fig. 5 contact-ratio studies (of the pair of the sweep, None: the experiment's).
+    pub ratio_studies: Vec<(Option<usize>, Fig5Cases)>,
+    /// Crack lengths (m) the stiffness model must represent, with the field that asks and the
+    /// sweep whose model.
+    pub cracks: Vec<(String, Option<usize>, f64)>,
     /// Every case's mesh stiffness kept for the outputs and metrics of K_T. Without it, a
     /// dynamic experiment's stiffness of a crack state lives only while it is simulated.
     pub stiffness_cases: bool,
@@ -55,7 +59,7 @@ impl Needs {
     /// The contact analysis at `steps`, asked by the field `name` of the current item.
     pub fn contact(&mut self, name: &str, steps: u32) {
         let field = self.path(name);
-        self.contacts.push((field, steps));
+        self.contacts.push((field, self.sweep, steps));
     }
 
     /// The experiment's contact analysis: the first one asked for, else one at the default steps.
@@ -68,7 +72,7 @@ impl Needs {
     /// The experiment's Fig. 5 study: the first one asked for, else the paper's cases.
     pub fn any_ratio_study(&mut self) {
         if self.ratio_studies.is_empty() {
-            self.ratio_studies.push(Fig5Cases::paper());
+            self.ratio_studies.push((None, Fig5Cases::paper()));
         }
     }
 
@@ -114,6 +118,6 @@ impl Needs {
     /// A crack length asked for by the field `name` of the current item.
     pub fn crack(&mut self, name: &str, length: f64) {
         let field = self.path(name);
-        self.cracks.push((field, length));
+        self.cracks.push((field, self.sweep, length));
     }
 }

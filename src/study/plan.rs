@@ -4,6 +4,7 @@
 use super::claims::{self, ClaimSpec};
 use super::needs::Needs;
 use super::outputs::{self, Output};
+use super::pairs::Pairs;
 use super::preflight;
 use crate::experiment::{Experiment, InputError};
 
@@ -20,7 +21,8 @@ impl Plan {
     /// Validates the outputs and claims of an experiment and runs the preflight checks of the
     /// physical models; every error is located in the experiment file.
     pub fn new(exp: &Experiment) -> Result<Plan, InputError> {
-        let mesh = preflight::pair(exp)?;
+        let pairs = Pairs::of(exp);
+        let meshes = preflight::pairs(exp, &pairs)?;
         let outputs = outputs::parse_all(exp)?;
         let claims = claims::parse_all(exp)?;
         let mut needs = Needs {
@@ -29,15 +31,18 @@ impl Plan {
         };
         for (o, item) in outputs.iter().zip(&exp.outputs) {
             needs.at = item.field.clone();
+            needs.sweep = None;
             o.needs(&mut needs);
         }
         for c in &claims {
             needs.at = exp.claims[c.item].field.clone();
+            needs.sweep = None;
             c.check.needs(&mut needs);
         }
         needs.at.clear();
-        preflight::models(exp, &mesh, &needs)?;
-        let warnings = preflight::warnings(&mesh, &needs);
+        needs.sweep = None;
+        preflight::models(exp, &pairs, &meshes, &needs)?;
+        let warnings = preflight::warnings(exp, &pairs, &meshes, &needs);
         Ok(Plan {
             outputs,
             claims,

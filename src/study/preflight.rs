@@ -3,6 +3,7 @@
 //! `check` catches them. Every error is located at the field that asks for the invalid case.
 
 use super::needs::Needs;
+use super::pairs::Pairs;
 use crate::experiment::{Experiment, InputError};
 use crate::format;
 use crate::geometry::MeshGeometry;
@@ -10,15 +11,23 @@ use crate::params::CrackState;
 use crate::stiffness::{PairTableCache, StiffnessModel};
 use crate::units;
 
-/// The pair must be a valid pair (docs/model.md §0.2, §1.3): one message naming the violated
-/// condition, located at the field that sets it.
-pub fn pair(exp: &Experiment) -> Result<MeshGeometry, InputError> {
-    MeshGeometry::new(&exp.pair, exp.model.root_angle).map_err(|e| {
+/// Every configuration's pair must be a valid pair (docs/model.md §0.2, §1.3): one message
+/// naming the violated condition, located at the field that sets it (the experiment's
+/// `gear_pair` or a sweep's).
+pub fn pairs(exp: &Experiment, pairs: &Pairs) -> Result<Vec<MeshGeometry>, InputError> {
+    (0..pairs.len()).map(|k| pair(exp, pairs, k)).collect()
+}
+
+fn pair(exp: &Experiment, pairs: &Pairs, k: usize) -> Result<MeshGeometry, InputError> {
+    let p = pairs.pair(exp, k);
+    let at = pairs.field(k, "gear_pair");
+    let who = pairs.prefix(exp, k);
+    MeshGeometry::new(p, pairs.model(exp, k).root_angle).map_err(|e| {
         let msg = e.to_string();
         let gear = if msg.starts_with("pinion") {
-            Some("gear_pair.pinion")
+            Some(format!("{at}.pinion"))
         } else if msg.starts_with("gear:") {
-            Some("gear_pair.gear")
+            Some(format!("{at}.gear"))
         } else {
             None
         };
@@ -31,61 +40,85 @@ pub fn pair(exp: &Experiment) -> Result<MeshGeometry, InputError> {
                 format!("{g}.profile_shift_coefficient"),
                 "a smaller profile shift keeps the tip thicker than 0.2 m".to_string(),
             ),
-            Some(g) if msg.contains("fillet") && exp.pair.root_fillet == crate::params::RootFillet::Circular => (
+            Some(g) if msg.contains("fillet") && p.root_fillet == crate::params::RootFillet::Circular => (
                 format!("{g}.fillet_radius_mm"),
                 "the fillet must fit between neighbouring teeth (its foot within 180°/Z of the centre line)".to_string(),
             ),
             Some(g) if msg.contains("rack tip") => (
-                "gear_pair.rack_tip_radius_coefficient".to_string(),
+                format!("{at}.rack_tip_radius_coefficient"),
                 format!("the ISO 53 rack has 0.38; {g} is the gear concerned"),
             ),
             Some(g) if msg.contains("bore") => (
                 format!("{g}.backup_ratio"),
                 "r_int = r_f − m_B h_t must lie between 0 and r_f".to_string(),
             ),
-            Some(g) => (g.to_string(), "docs/model.md §8 lists the limits".to_string()),
+            Some(g) => (g, "docs/model.md §8 lists the limits".to_string()),
             None => (
-                "gear_pair".to_string(),
+                at.clone(),
                 "interference and a contact ratio outside [1, 2) are refused; docs/model.md §1.3, §8".to_string(),
             ),
         };
-        exp.error(&field, format!("experiment `{}`: {e}", exp.id), Some(hint))
+        exp.error(&field, format!("experiment `{}`: {who}{e}", exp.id), Some(hint))
     })
 }
 
 /// Validity flags of what the experiment computes, as warning sentences (docs/model.md §8): the
-/// Sainsot fit range where stiffness is computed, the contact ratio always.
-pub fn warnings(mesh: &MeshGeometry, needs: &Needs) -> Vec<String> {
-    let v = crate::stiffness::PairValidity::of(mesh);
-    let mut out = if needs.stiffness {
-        v.foundation_warnings()
-    } else {
-        Vec::new()
-    };
-    out.extend(v.contact_warnings());
+/// Sainsot fit range where stiffness is computed, the contact ratio always; a sweep's own pair's
+/// flags name the sweep.
+pub fn warnings(
+    exp: &Experiment,
+    pairs: &Pairs,
+    meshes: &[MeshGeometry],
+    needs: &Needs,
+) -> Vec<String> {
+    let mut out = Vec::new();
+    for (k, mesh) in meshes.iter().enumerate() {
+        let v = crate::stiffness::PairValidity::of(mesh);
+        let mut own = if needs.stiffness {
+            v.foundation_warnings()
+        } else {
+            Vec::new()
+        };
+        own.extend(v.contact_warnings());
+        let who = pairs.prefix(exp, k);
+        out.extend(own.into_iter().map(|w| format!("{who}{w}")));
+    }
     out
 }
 
-/// Every model-validity condition of what the experiment asks for.
-pub fn models(exp: &Experiment, mesh: &MeshGeometry, needs: &Needs) -> Result<(), InputError> {
-    contact_steps(exp, mesh, needs)?;
+/// Every model-validity condition of what the experiment asks for, for every configuration.
+pub fn models(
+    exp: &Experiment,
+    pairs: &Pairs,
+    meshes: &[MeshGeometry],
+    needs: &Needs,
+) -> Result<(), InputError> {
+    contact_steps(exp, pairs, meshes, needs)?;
     if !needs.stiffness {
         return Ok(());
     }
-    let model = StiffnessModel::new(&exp.pair, &exp.crack_path, &exp.model).map_err(|e| {
-        exp.error(
-            "gear_pair",
-            format!(
-                "experiment `{}`, pair {}/{}: {e}",
-                exp.id, exp.pair.pinion.teeth, exp.pair.gear.teeth
-            ),
-            Some("docs/model.md §8 lists the validity limits of the stiffness model".into()),
-        )
-    })?;
-    cracks(exp, &model, needs)?;
     if needs.dynamics {
         simulation_budget(exp, needs)?;
-        sampling(exp, mesh, &model)?;
+    }
+    for (k, mesh) in meshes.iter().enumerate() {
+        let p = pairs.pair(exp, k);
+        let model = StiffnessModel::new(p, &exp.crack_path, pairs.model(exp, k)).map_err(|e| {
+            exp.error(
+                &pairs.field(k, "gear_pair"),
+                format!(
+                    "experiment `{}`, {}pair {}/{}: {e}",
+                    exp.id,
+                    pairs.prefix(exp, k),
+                    p.pinion.teeth,
+                    p.gear.teeth
+                ),
+                Some("docs/model.md §8 lists the validity limits of the stiffness model".into()),
+            )
+        })?;
+        cracks(exp, pairs, k, &model, needs)?;
+        if needs.dynamics {
+            sampling(exp, pairs, k, mesh, &model)?;
+        }
     }
     Ok(())
 }
@@ -146,10 +179,16 @@ fn simulation_budget(exp: &Experiment, needs: &Needs) -> Result<(), InputError> 
 
 /// The angle step of the contact analysis must keep the counting error under 0.2 %
 /// (docs/model.md N10).
-fn contact_steps(exp: &Experiment, mesh: &MeshGeometry, needs: &Needs) -> Result<(), InputError> {
-    let zp = exp.pair.pinion.teeth;
-    let cr = mesh.contact_ratio();
-    for (field, steps) in &needs.contacts {
+fn contact_steps(
+    exp: &Experiment,
+    pairs: &Pairs,
+    meshes: &[MeshGeometry],
+    needs: &Needs,
+) -> Result<(), InputError> {
+    for (field, sweep, steps) in &needs.contacts {
+        let k = pairs.at(*sweep);
+        let zp = pairs.pair(exp, k).pinion.teeth;
+        let cr = meshes[k].contact_ratio();
         let need = crate::contact::minimum_steps(zp, cr);
         if (*steps as usize) < need {
             return Err(exp.error(
@@ -173,18 +212,33 @@ fn contact_steps(exp: &Experiment, mesh: &MeshGeometry, needs: &Needs) -> Result
     Ok(())
 }
 
-/// Every crack length the experiment asks the stiffness model for must lie inside the crack
-/// model's validity (docs/model.md P12).
-fn cracks(exp: &Experiment, model: &StiffnessModel, needs: &Needs) -> Result<(), InputError> {
+/// Every crack length the experiment asks configuration `k`'s stiffness model for must lie
+/// inside the crack model's validity (docs/model.md P12).
+fn cracks(
+    exp: &Experiment,
+    pairs: &Pairs,
+    k: usize,
+    model: &StiffnessModel,
+    needs: &Needs,
+) -> Result<(), InputError> {
     let mut asks: Vec<(String, f64)> = Vec::new();
     for (i, s) in exp.sweeps.iter().enumerate() {
+        if pairs.of_sweep[i] != k {
+            continue;
+        }
         for c in &s.cases {
             for &q in c.cracks.lengths.iter().filter(|&&q| q > 0.0) {
                 asks.push((format!("sweeps[{i}]"), q));
             }
         }
     }
-    asks.extend(needs.cracks.iter().cloned());
+    asks.extend(
+        needs
+            .cracks
+            .iter()
+            .filter(|(_, sweep, _)| pairs.at(*sweep) == k)
+            .map(|(f, _, q)| (f.clone(), *q)),
+    );
     for (field, q) in asks {
         let v = model
             .crack_validity(q)
@@ -197,7 +251,7 @@ fn cracks(exp: &Experiment, model: &StiffnessModel, needs: &Needs) -> Result<(),
                     exp.id,
                     format::num(units::to_mm(q)),
                     format::num(v.clp),
-                    exp.model.crack_model
+                    pairs.model(exp, k).crack_model
                 ),
                 Some("use a shorter crack, or `model.crack_model: oblique`".into()),
             ));
@@ -206,25 +260,38 @@ fn cracks(exp: &Experiment, model: &StiffnessModel, needs: &Needs) -> Result<(),
     Ok(())
 }
 
-/// RK4 at the sample rate must resolve the stiffest state, the healthy pair.
+/// RK4 at the sample rate must resolve the stiffest state, the healthy pair, at every operating
+/// point of configuration `k`.
 fn sampling(
     exp: &Experiment,
+    pairs: &Pairs,
+    k: usize,
     mesh: &MeshGeometry,
     model: &StiffnessModel,
 ) -> Result<(), InputError> {
+    let pair = pairs.pair(exp, k);
     let table = model
         .mesh_stiffness(
-            &CrackState::healthy(exp.pair.pinion.teeth),
+            &CrackState::healthy(pair.pinion.teeth),
             exp.simulation.stiffness_grid_points,
             &mut PairTableCache::new(),
         )
-        .map_err(|e| exp.error("gear_pair", format!("experiment `{}`: {e}", exp.id), None))?;
+        .map_err(|e| {
+            exp.error(
+                &pairs.field(k, "gear_pair"),
+                format!("experiment `{}`: {}{e}", exp.id, pairs.prefix(exp, k)),
+                None,
+            )
+        })?;
     let kmax = (0..3600)
         .map(|i| table.total(2.0 * std::f64::consts::PI * i as f64 / 3600.0))
         .fold(0.0, f64::max);
     // the experiment's operating point, then each grid case's own (once per parameter set)
     let mut points: Vec<(Option<(usize, usize)>, &crate::experiment::CaseParams)> = Vec::new();
     for (i, sw) in exp.sweeps.iter().enumerate() {
+        if pairs.of_sweep[i] != k {
+            continue;
+        }
         for (c, case) in sw.cases.iter().enumerate() {
             if let Some(p) = &case.params
                 && !points.iter().any(|(_, q)| std::ptr::eq(*q, &**p))
@@ -234,16 +301,17 @@ fn sampling(
         }
     }
     let own = crate::experiment::CaseParams {
-        operating: exp.operating.clone(),
+        operating: pairs.operating(exp, k).clone(),
         simulation: exp.simulation.clone(),
     };
     points.insert(0, (None, &own));
+    let who = pairs.prefix(exp, k);
     for (at, p) in points {
-        crate::dynamics::check_sampling(&exp.pair, &p.operating, &p.simulation, mesh, kmax)
+        crate::dynamics::check_sampling(pair, &p.operating, &p.simulation, mesh, kmax)
             .map_err(|e| match (&e, at) {
                 (crate::dynamics::DynamicsError::Parameter { field, reason }, None) => exp.error(
                     field,
-                    format!("experiment `{}`: {reason}", exp.id),
+                    format!("experiment `{}`: {who}{reason}", exp.id),
                     Some(format!(
                         "RK4 at the sample rate must resolve the stiffest healthy mesh; keep sample_rate_hz a whole multiple of the shaft frequency ({} Hz)",
                         exp.operating.shaft_frequency

@@ -2,6 +2,7 @@
 //! on) and, in a parameter grid, the operating points; every case maps to one of them, and the
 //! study computes each once.
 
+use super::pairs::Pairs;
 use crate::experiment::{Case, Experiment};
 use crate::params::CrackState;
 use std::collections::HashMap;
@@ -52,7 +53,9 @@ impl DistinctStates {
         })
     }
 
+    /// States of different pairs or models (a sweep's own `gear_pair`, `model`) never merge.
     fn by(exp: &Experiment, key: impl Fn(usize, usize, &Case) -> Vec<u64>) -> Self {
+        let pairs = Pairs::of(exp);
         let mut seen: HashMap<Vec<u64>, usize> = HashMap::new();
         let mut first = Vec::new();
         let index = exp
@@ -66,7 +69,9 @@ impl DistinctStates {
                     .enumerate()
                     .map(|(c, case)| {
                         let n = first.len();
-                        *seen.entry(key(s, c, case)).or_insert_with(|| {
+                        let mut k = key(s, c, case);
+                        k.push(pairs.of_sweep[s] as u64);
+                        *seen.entry(k).or_insert_with(|| {
                             first.push((s, c));
                             n
                         })

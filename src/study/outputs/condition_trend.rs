@@ -104,8 +104,19 @@ impl Kind for ConditionTrend {
 
     fn validate(raw: Raw, cx: &ItemCheck) -> Result<Self, InputError> {
         let sweeps = cx.sweeps(&raw.sweeps, "sweeps")?;
+        let teeth = |s: usize| cx.exp.pair_of(s).pinion.teeth;
         for (i, &s) in sweeps.iter().enumerate() {
             cx.one_operating_point(s, &format!("sweeps[{i}]"))?;
+            if teeth(s) != teeth(sweeps[0]) {
+                return Err(cx.err(
+                    &format!("sweeps[{i}]"),
+                    format!(
+                        "sweep `{}` has a {}-tooth pinion, sweep `{}` a {}-tooth one: the condition series are synchronous to one pinion",
+                        raw.sweeps[i], teeth(s), raw.sweeps[0], teeth(sweeps[0])
+                    ),
+                    Some("one condition_trend per pinion tooth count".into()),
+                ));
+            }
         }
         let indicators = match raw.indicators {
             None => ConditionIndicator::ALL.to_vec(),
@@ -134,7 +145,7 @@ impl Kind for ConditionTrend {
         let exp = d.exp;
         let per_rev = (exp.simulation.sample_rate / exp.operating.shaft_frequency).round() as usize;
         let cfg = ConditionConfig::new(
-            exp.pair.pinion.teeth as usize,
+            exp.pair_of(self.sweeps[0]).pinion.teeth as usize,
             per_rev,
             exp.operating.shaft_frequency,
             exp.analysis.condition_max_frequency,

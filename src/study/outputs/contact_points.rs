@@ -15,11 +15,14 @@ use serde::Deserialize;
 #[serde(deny_unknown_fields)]
 pub struct Raw {
     angle_steps: Option<u32>,
+    sweep: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactPoints {
     angle_steps: u32,
+    /// The sweep whose pair and model it reads (None: the experiment's).
+    sweep: Option<usize>,
 }
 
 impl Kind for ContactPoints {
@@ -32,10 +35,12 @@ impl Kind for ContactPoints {
     fn validate(raw: Raw, cx: &ItemCheck) -> Result<Self, InputError> {
         let steps = raw.angle_steps.unwrap_or(DEFAULT_CONTACT_STEPS);
         cx.int(steps, "angle_steps", 100, 10_000_000, " steps per revolution")?;
-        Ok(Self { angle_steps: steps })
+        Ok(Self {
+            sweep: cx.pair_sweep(raw.sweep.as_deref())?, angle_steps: steps })
     }
 
     fn needs(&self, n: &mut Needs) {
+        n.sweep = self.sweep;
         n.contact("angle_steps", self.angle_steps);
     }
 
@@ -45,7 +50,7 @@ impl Kind for ContactPoints {
 
     fn build(&self, m: &Meta, d: &StudyData, _: ()) -> Result<Built, StudyError> {
         let steps = self.angle_steps;
-        let a = d.contact(steps)?;
+        let a = d.contact(self.sweep, steps)?;
         let r = &a.ratio;
         let mut f = figure(
             m,

@@ -22,11 +22,14 @@ pub struct Raw {
     pinion_teeth: Vec<u32>,
     gear_ratios: Vec<u32>,
     step_margin: Option<f64>,
+    sweep: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactRatioStudy {
     cases: Fig5Cases,
+    /// The sweep whose pair and model it reads (None: the experiment's).
+    sweep: Option<usize>,
 }
 
 impl Kind for ContactRatioStudy {
@@ -72,11 +75,15 @@ impl Kind for ContactRatioStudy {
                 Some("use fewer or smaller pinions, fewer gear ratios or a smaller step_margin (the paper's 27 cases take 6.75e5)".into()),
             ));
         }
-        Ok(Self { cases })
+        Ok(Self {
+            cases,
+            sweep: cx.pair_sweep(raw.sweep.as_deref())?,
+        })
     }
 
     fn needs(&self, n: &mut Needs) {
-        n.ratio_studies.push(self.cases.clone());
+        n.sweep = self.sweep;
+        n.ratio_studies.push((n.sweep, self.cases.clone()));
     }
 
     fn analyse(&self, _d: &StudyData) -> Result<(), StudyError> {
@@ -85,7 +92,7 @@ impl Kind for ContactRatioStudy {
 
     fn build(&self, m: &Meta, d: &StudyData, _: ()) -> Result<Built, StudyError> {
         let cases = &self.cases;
-        let study = d.ratio_study(cases)?;
+        let study = d.ratio_study(self.sweep, cases)?;
         let mut f = figure(
             m,
             FigureKind::Chart,

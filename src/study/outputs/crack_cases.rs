@@ -41,7 +41,7 @@ impl Kind for CrackCases {
     fn build(&self, m: &Meta, d: &StudyData, _: ()) -> Result<Built, StudyError> {
         let exp = d.exp;
         let sw = &exp.sweeps[self.sweep];
-        let teeth: Vec<usize> = (0..exp.pair.pinion.teeth as usize)
+        let teeth: Vec<usize> = (0..exp.pair_of(self.sweep).pinion.teeth as usize)
             .filter(|&n| sw.cases.iter().any(|c| c.cracks.lengths[n] > 0.0))
             .collect();
         // the x column only when it says more than the case number

@@ -20,12 +20,15 @@ const FACTORS: [f64; 4] = [2.0, std::f64::consts::SQRT_2, 1.0, std::f64::consts:
 #[serde(deny_unknown_fields)]
 pub struct Raw {
     clp_percent: Option<f64>,
+    sweep: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct FeConvergence {
     fraction: f64,
     length: f64,
+    /// The sweep whose pair and model it reads (None: the experiment's).
+    sweep: Option<usize>,
 }
 
 impl Kind for FeConvergence {
@@ -37,18 +40,20 @@ impl Kind for FeConvergence {
     fn validate(raw: Raw, cx: &ItemCheck) -> Result<Self, InputError> {
         let fr = cx.crack_fractions(&[raw.clp_percent.unwrap_or(0.0)], "clp_percent")?[0];
         Ok(Self {
+            sweep: cx.pair_sweep(raw.sweep.as_deref())?,
             fraction: fr,
             length: fr * cx.exp.crack_path.path_length,
         })
     }
 
     fn needs(&self, n: &mut Needs) {
+        n.sweep = self.sweep;
         n.stiffness = true;
         n.crack("clp_percent", self.length);
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Self::Data, StudyError> {
-        Ok(fe_model(d)?.convergence(self.length, &FACTORS)?)
+        Ok(fe_model(d, self.sweep)?.convergence(self.length, &FACTORS)?)
     }
 
     fn build(&self, m: &Meta, _d: &StudyData, data: Self::Data) -> Result<Built, StudyError> {

@@ -18,6 +18,7 @@ use std::collections::HashSet;
 pub struct Raw {
     clp_percent: Option<f64>,
     positions: Option<u32>,
+    sweep: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -25,6 +26,8 @@ pub struct FeMesh {
     fraction: f64,
     length: f64,
     positions: u32,
+    /// The sweep whose pair and model it reads (None: the experiment's).
+    sweep: Option<usize>,
 }
 
 /// A polyline in metres.
@@ -93,6 +96,7 @@ impl Kind for FeMesh {
         let fr = cx.crack_fractions(&[raw.clp_percent.unwrap_or(0.0)], "clp_percent")?[0];
         let n = cx.int(raw.positions.unwrap_or(9), "positions", 2, 17, "")?;
         Ok(Self {
+            sweep: cx.pair_sweep(raw.sweep.as_deref())?,
             fraction: fr,
             length: fr * cx.exp.crack_path.path_length,
             positions: n,
@@ -100,13 +104,14 @@ impl Kind for FeMesh {
     }
 
     fn needs(&self, n: &mut Needs) {
+        n.sweep = self.sweep;
         n.stiffness = true;
         n.crack("clp_percent", self.length);
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Data, StudyError> {
-        let result = fe_model(d)?.pinion(self.length, self.positions as usize)?;
-        let tooth = &d.model()?.mesh().pinion;
+        let result = fe_model(d, self.sweep)?.pinion(self.length, self.positions as usize)?;
+        let tooth = &d.model_at(self.sweep)?.mesh().pinion;
         let mesh = &result.fe.mesh;
         // The loaded tooth and the rim under it.
         let (half, bottom) = (1.6 * tooth.module, tooth.root_radius - 0.5 * tooth.module);

@@ -19,6 +19,7 @@ use serde::Deserialize;
 pub struct Raw {
     clp_percent: Vec<f64>,
     positions: Option<u32>,
+    sweep: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -26,13 +27,15 @@ pub struct FeToothStiffness {
     crack_fractions: Vec<f64>,
     lengths: Vec<f64>,
     positions: u32,
+    /// The sweep whose pair and model it reads (None: the experiment's).
+    sweep: Option<usize>,
 }
 
-/// The FE model of the experiment's pair, at the converged mesh.
-pub fn fe_model(d: &StudyData) -> Result<FeToothModel, StudyError> {
+/// The FE model of the pair of `sweep` (None: the experiment's), at the converged mesh.
+pub fn fe_model(d: &StudyData, sweep: Option<usize>) -> Result<FeToothModel, StudyError> {
     Ok(FeToothModel::new(
-        d.model()?,
-        &d.exp.pair,
+        d.model_at(sweep)?,
+        d.pair_at(sweep),
         &d.exp.crack_path,
         d.exp.operating.input_torque,
         MeshSettings::converged(),
@@ -50,6 +53,7 @@ impl Kind for FeToothStiffness {
         let n = cx.int(raw.positions.unwrap_or(9), "positions", 2, 17, "")?;
         let pl = cx.exp.crack_path.path_length;
         Ok(Self {
+            sweep: cx.pair_sweep(raw.sweep.as_deref())?,
             lengths: fr.iter().map(|f| f * pl).collect(),
             crack_fractions: fr,
             positions: n,
@@ -57,6 +61,7 @@ impl Kind for FeToothStiffness {
     }
 
     fn needs(&self, n: &mut Needs) {
+        n.sweep = self.sweep;
         n.stiffness = true;
         for (k, &q) in self.lengths.iter().enumerate() {
             n.crack(&format!("clp_percent[{k}]"), q);
@@ -64,7 +69,7 @@ impl Kind for FeToothStiffness {
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Self::Data, StudyError> {
-        let model = fe_model(d)?;
+        let model = fe_model(d, self.sweep)?;
         self.crack_fractions
             .par_iter()
             .zip(&self.lengths)
@@ -72,12 +77,14 @@ impl Kind for FeToothStiffness {
             .collect()
     }
 
-    fn build(&self, m: &Meta, _d: &StudyData, data: Self::Data) -> Result<Built, StudyError> {
+    fn build(&self, m: &Meta, d: &StudyData, data: Self::Data) -> Result<Built, StudyError> {
         let mut f = figure(
             m,
             FigureKind::Chart,
-            "Single-tooth stiffness against angle ratio: finite elements and potential energy (pinion)"
-                .into(),
+            format!(
+                "Single-tooth stiffness against angle ratio: finite elements and potential energy (pinion{})",
+                d.pair_label(self.sweep)
+            ),
             "AR (θ_i/θ_max)",
             "K_i (N/m)",
         );

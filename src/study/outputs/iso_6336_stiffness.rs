@@ -13,10 +13,15 @@ use serde::Deserialize;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Raw {}
+pub struct Raw {
+    /// The sweep whose pair and model the output reads (default: the experiment's).
+    sweep: Option<String>,
+}
 
 #[derive(Debug, Clone, PartialEq)]
-pub struct Iso6336Stiffness;
+pub struct Iso6336Stiffness {
+    sweep: Option<usize>,
+}
 
 impl Kind for Iso6336Stiffness {
     const NAME: &'static str = "iso_6336_stiffness";
@@ -24,27 +29,30 @@ impl Kind for Iso6336Stiffness {
     type Raw = Raw;
     type Data = Vec<IsoRow>;
 
-    fn validate(_raw: Raw, _cx: &ItemCheck) -> Result<Self, InputError> {
-        Ok(Self)
+    fn validate(raw: Raw, cx: &ItemCheck) -> Result<Self, InputError> {
+        Ok(Self {
+            sweep: cx.pair_sweep(raw.sweep.as_deref())?,
+        })
     }
 
     fn needs(&self, n: &mut Needs) {
+        n.sweep = self.sweep;
         n.stiffness = true;
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Vec<IsoRow>, StudyError> {
-        let model = d
-            .model
-            .as_ref()
-            .ok_or_else(|| StudyError::Internal("the ISO table needs the stiffness model".into()))?;
-        Ok(iso6336::cross_check(model, &d.exp.pair)?.1)
+        let model = d.model_at(self.sweep)?;
+        Ok(iso6336::cross_check(model, d.pair_at(self.sweep))?.1)
     }
 
-    fn build(&self, m: &Meta, _d: &StudyData, rows: Vec<IsoRow>) -> Result<Built, StudyError> {
+    fn build(&self, m: &Meta, d: &StudyData, rows: Vec<IsoRow>) -> Result<Built, StudyError> {
         let mut t = table(
             m,
             "",
-            "ISO 6336-1 method B tooth stiffness beside gearcrack (healthy pair)".into(),
+            format!(
+                "ISO 6336-1 method B tooth stiffness beside gearcrack (healthy pair{})",
+                d.pair_label(self.sweep)
+            ),
             vec![
                 "Quantity".into(),
                 "ISO 6336-1 method B".into(),

@@ -51,7 +51,12 @@ impl Kind for NaturalFrequencies {
         let exp = d.exp;
         let healthy = &d.stiffness[0][0];
         let modes = |k: f64| {
-            crate::dynamics::natural_frequencies(&exp.pair, &exp.operating, &healthy.mesh.mesh, k)
+            crate::dynamics::natural_frequencies(
+                exp.pair_of(0),
+                exp.sweep_operating(0),
+                &healthy.mesh.mesh,
+                k,
+            )
                 .map_err(|e| StudyError::Internal(e.to_string()))
         };
         let c = healthy.curve();

@@ -31,6 +31,7 @@ pub struct Literature {
 pub struct Raw {
     clp_percent: Vec<f64>,
     literature: Option<Vec<Literature>>,
+    sweep: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -38,6 +39,8 @@ pub struct StiffnessMethods {
     crack_fractions: Vec<f64>,
     lengths: Vec<f64>,
     literature: Vec<Literature>,
+    /// The sweep whose pair and model it reads (None: the experiment's).
+    sweep: Option<usize>,
 }
 
 /// K_T of one method and crack state: samples over one revolution, min, mean, max (N/m).
@@ -83,6 +86,7 @@ impl Kind for StiffnessMethods {
         }
         let pl = cx.exp.crack_path.path_length;
         Ok(Self {
+            sweep: cx.pair_sweep(raw.sweep.as_deref())?,
             lengths: fr.iter().map(|f| f * pl).collect(),
             crack_fractions: fr,
             literature,
@@ -90,6 +94,7 @@ impl Kind for StiffnessMethods {
     }
 
     fn needs(&self, n: &mut Needs) {
+        n.sweep = self.sweep;
         n.stiffness = true;
         for (k, &q) in self.lengths.iter().enumerate() {
             n.crack(&format!("clp_percent[{k}]"), q);
@@ -97,11 +102,11 @@ impl Kind for StiffnessMethods {
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Self::Data, StudyError> {
-        let model = d.model()?;
+        let model = d.model_at(self.sweep)?;
         let exp = d.exp;
         let fe = FeToothModel::new(
             model,
-            &exp.pair,
+            d.pair_at(self.sweep),
             &exp.crack_path,
             exp.operating.input_torque,
             MeshSettings::converged(),
@@ -119,20 +124,23 @@ impl Kind for StiffnessMethods {
             let fitted = model.mesh_stiffness_fitted(&state, points, &mut cache, &fits)?;
             out.push(levels("finite element", clp, &fitted));
         }
-        let (iso, _) = iso6336::cross_check(model, &exp.pair)?;
-        let b = exp.pair.face_width;
+        let (iso, _) = iso6336::cross_check(model, d.pair_at(self.sweep))?;
+        let b = d.pair_at(self.sweep).face_width;
         Ok((
             out,
             [iso.mesh * b / iso6336::CORRECTION_FACTOR, iso.mesh * b],
         ))
     }
 
-    fn build(&self, m: &Meta, _d: &StudyData, data: Self::Data) -> Result<Built, StudyError> {
+    fn build(&self, m: &Meta, d: &StudyData, data: Self::Data) -> Result<Built, StudyError> {
         let (levels, iso) = data;
         let mut t = table(
             m,
             "",
-            "K_T levels by method, beside ISO 6336-1 and published potential-energy codes".into(),
+            format!(
+                "K_T levels by method, beside ISO 6336-1 and published potential-energy codes{}",
+                d.pair_label(self.sweep)
+            ),
             [
                 "Source",
                 "CLP (%)",

@@ -31,6 +31,7 @@ pub struct Raw {
     positions: Option<u32>,
     fit_degree: Option<u32>,
     normalise: Option<RatioNormalisation>,
+    sweep: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -41,6 +42,8 @@ pub struct StiffnessRatio {
     positions: u32,
     fit_degree: u32,
     normalise: RatioNormalisation,
+    /// The sweep whose pair and model it reads (None: the experiment's).
+    sweep: Option<usize>,
 }
 
 /// One crack state's curve, its SR values and their fit.
@@ -76,6 +79,7 @@ impl Kind for StiffnessRatio {
         }
         let pl = cx.exp.crack_path.path_length;
         Ok(Self {
+            sweep: cx.pair_sweep(raw.sweep.as_deref())?,
             lengths: fr.iter().map(|f| f * pl).collect(),
             crack_fractions: fr,
             positions: n,
@@ -85,6 +89,7 @@ impl Kind for StiffnessRatio {
     }
 
     fn needs(&self, n: &mut Needs) {
+        n.sweep = self.sweep;
         n.stiffness = true;
         for (k, &q) in self.lengths.iter().enumerate() {
             n.crack(&format!("clp_percent[{k}]"), q);
@@ -92,8 +97,8 @@ impl Kind for StiffnessRatio {
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Vec<Curve>, StudyError> {
-        let m = d.model()?;
-        let ar = d.exp.model.angle_ratio;
+        let m = d.model_at(self.sweep)?;
+        let ar = d.opts_at(self.sweep).angle_ratio;
         self.crack_fractions
             .iter()
             .zip(&self.lengths)
@@ -122,11 +127,14 @@ impl Kind for StiffnessRatio {
 
     fn build(&self, m: &Meta, d: &StudyData, data: Vec<Curve>) -> Result<Built, StudyError> {
         let (positions, degree) = (self.positions, self.fit_degree);
-        let ar = d.exp.model.angle_ratio;
+        let ar = d.opts_at(self.sweep).angle_ratio;
         let mut f = figure(
             m,
             FigureKind::Chart,
-            "Single-tooth stiffness ratio against angle ratio (pinion)".into(),
+            format!(
+                "Single-tooth stiffness ratio against angle ratio (pinion{})",
+                d.pair_label(self.sweep)
+            ),
             "AR (θ_i/θ_max)",
             match self.normalise {
                 RatioNormalisation::Healthy => "SR (K_i / K_max of the healthy tooth)",

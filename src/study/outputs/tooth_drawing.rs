@@ -17,12 +17,15 @@ use std::f64::consts::PI;
 #[serde(deny_unknown_fields)]
 pub struct Raw {
     clp_percent: Option<Vec<f64>>,
+    sweep: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ToothDrawing {
     /// CLP of each drawn crack, as fractions of the path length.
     crack_fractions: Vec<f64>,
+    /// The sweep whose pair and model it reads (None: the experiment's).
+    sweep: Option<usize>,
 }
 
 /// A polyline in metres.
@@ -45,6 +48,7 @@ impl Kind for ToothDrawing {
 
     fn validate(raw: Raw, cx: &ItemCheck) -> Result<Self, InputError> {
         Ok(Self {
+            sweep: cx.pair_sweep(raw.sweep.as_deref())?,
             crack_fractions: cx.crack_fractions(
                 raw.clp_percent.as_deref().unwrap_or(&[0.0, 30.0, 50.0, 80.0]),
                 "clp_percent",
@@ -53,12 +57,13 @@ impl Kind for ToothDrawing {
     }
 
     fn needs(&self, n: &mut Needs) {
+        n.sweep = self.sweep;
         n.stiffness = true;
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Data, StudyError> {
         let exp = d.exp;
-        let tooth = d.model()?.mesh().pinion.clone();
+        let tooth = d.model_at(self.sweep)?.mesh().pinion.clone();
         let outline = tooth
             .outline(60)
             .map_err(|e| StudyError::Internal(e.to_string()))?
@@ -87,13 +92,13 @@ impl Kind for ToothDrawing {
             .into_iter()
             .map(|frac| {
                 let q = frac * exp.crack_path.path_length;
-                let path = CrackPath::new(&tooth, &exp.crack_path, exp.model.crack_orientation, q)
+                let path = CrackPath::new(&tooth, &exp.crack_path, d.opts_at(self.sweep).crack_orientation, q)
                     .map_err(|e| StudyError::Internal(e.to_string()))?;
                 Ok((frac, path.points(), path.on_second_segment()))
             })
             .collect::<Result<_, StudyError>>()?;
         let geometric_length =
-            CrackPath::full(&tooth, &exp.crack_path, exp.model.crack_orientation)
+            CrackPath::full(&tooth, &exp.crack_path, d.opts_at(self.sweep).crack_orientation)
                 .map(|p| p.geometric_length)
                 .unwrap_or(f64::NAN);
         Ok(Data {
@@ -114,7 +119,10 @@ impl Kind for ToothDrawing {
         let mut f = figure(
             m,
             FigureKind::Drawing,
-            "Pinion tooth with its circles and the crack path for several CLP".into(),
+            format!(
+                "Pinion tooth with its circles and the crack path for several CLP{}",
+                d.pair_label(self.sweep)
+            ),
             "X (mm)",
             "Y (mm)",
         );
