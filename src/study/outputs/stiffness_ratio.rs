@@ -33,6 +33,7 @@ pub struct Raw {
     positions: Option<u32>,
     fit_degree: Option<u32>,
     normalise: Option<RatioNormalisation>,
+    sweep: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -43,6 +44,8 @@ pub struct StiffnessRatio {
     positions: u32,
     fit_degree: u32,
     normalise: RatioNormalisation,
+    /// The sweep whose pair and model it reads (None: the experiment's).
+    sweep: Option<usize>,
 }
 
 /// One crack state's curve, its SR values and their fit.
@@ -67,7 +70,7 @@ impl StiffnessRatio {
     /// (paper §3, Table 3; docs/model.md §3.5), both divided by the reference of `normalise`
     /// (K_max of the healthy tooth or of the same tooth).
     fn analyse_fe(&self, d: &StudyData) -> Result<Vec<Curve>, StudyError> {
-        let model = super::fe_tooth_stiffness::fe_model(d)?;
+        let model = super::fe_tooth_stiffness::fe_model(d, self.sweep)?;
         let healthy = model.fit(Gear::Pinion, 0.0, CHAIN_POSITIONS)?;
         self.crack_fractions
             .iter()
@@ -135,6 +138,7 @@ impl Kind for StiffnessRatio {
         }
         let pl = cx.exp.crack_path.path_length;
         Ok(Self {
+            sweep: cx.pair_sweep(raw.sweep.as_deref())?,
             lengths: fr.iter().map(|f| f * pl).collect(),
             crack_fractions: fr,
             positions: n,
@@ -144,6 +148,7 @@ impl Kind for StiffnessRatio {
     }
 
     fn needs(&self, n: &mut Needs) {
+        n.sweep = self.sweep;
         n.stiffness = true;
         for (k, &q) in self.lengths.iter().enumerate() {
             n.crack(&format!("clp_percent[{k}]"), q);
@@ -151,11 +156,11 @@ impl Kind for StiffnessRatio {
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Vec<Curve>, StudyError> {
-        if d.exp.model.stiffness_method == StiffnessMethod::FiniteElement {
+        if d.opts_at(self.sweep).stiffness_method == StiffnessMethod::FiniteElement {
             return self.analyse_fe(d);
         }
-        let m = d.model()?;
-        let ar = d.exp.model.angle_ratio;
+        let m = d.model_at(self.sweep)?;
+        let ar = d.opts_at(self.sweep).angle_ratio;
         self.crack_fractions
             .iter()
             .zip(&self.lengths)
@@ -184,21 +189,25 @@ impl Kind for StiffnessRatio {
     }
 
     fn build(&self, m: &Meta, d: &StudyData, data: Vec<Curve>) -> Result<Built, StudyError> {
-        let fe = d.exp.model.stiffness_method == StiffnessMethod::FiniteElement;
+        let fe = d.opts_at(self.sweep).stiffness_method == StiffnessMethod::FiniteElement;
         let (positions, degree) = if fe {
             (CHAIN_POSITIONS as u32, FIT_DEGREE as u32)
         } else {
             (self.positions, self.fit_degree)
         };
-        let ar = d.exp.model.angle_ratio;
+        let ar = d.opts_at(self.sweep).angle_ratio;
+        let method = if fe {
+            ", finite elements and the chain's sixth-degree fit"
+        } else {
+            ""
+        };
         let mut f = figure(
             m,
             FigureKind::Chart,
-            if fe {
-                "Single-tooth stiffness ratio against angle ratio (pinion, finite elements and the chain's sixth-degree fit)".into()
-            } else {
-                "Single-tooth stiffness ratio against angle ratio (pinion)".into()
-            },
+            format!(
+                "Single-tooth stiffness ratio against angle ratio (pinion{}{method})",
+                d.pair_label(self.sweep)
+            ),
             "AR (θ_i/θ_max)",
             match self.normalise {
                 RatioNormalisation::Healthy => "SR (K_i / K_max of the healthy tooth)",
