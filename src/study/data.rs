@@ -504,15 +504,21 @@ impl<'a> StudyData<'a> {
         sweep.map_or(&self.exp.model, |s| self.exp.model_of(s))
     }
 
-    /// `, <sweep label> Zp/Zg` for an output of a sweep's pair, empty for the experiment's.
+    /// `, <sweep label>: Zp/Zg` (the tooth counts unless the label has them) for an output of a
+    /// sweep's pair, empty for the experiment's.
     pub fn pair_label(&self, sweep: Option<usize>) -> String {
         match sweep {
             Some(s) => {
                 let p = self.exp.pair_of(s);
-                format!(
-                    ", {}: {}/{}",
-                    self.exp.sweeps[s].label, p.pinion.teeth, p.gear.teeth
-                )
+                let (label, teeth) = (
+                    &self.exp.sweeps[s].label,
+                    format!("{}/{}", p.pinion.teeth, p.gear.teeth),
+                );
+                if label.contains(&teeth) {
+                    format!(", {label}")
+                } else {
+                    format!(", {label}: {teeth}")
+                }
             }
             None => String::new(),
         }
