@@ -80,6 +80,32 @@ const MEASURE: &str = r#"<script>
 })();
 </script>"#;
 
+/// The page's own cost, without the measuring above: the time to the end of parsing, to the
+/// first layout of the whole page (forced here) and to the load event.
+const TIMING: &str = r#"<script>
+(function () {
+  var r = { parsedMs: Math.round(performance.now()) };
+  document.body.offsetHeight;
+  r.layoutMs = Math.round(performance.now());
+  var pre = document.createElement('pre');
+  pre.id = 'measure';
+  pre.textContent = JSON.stringify(r);
+  document.body.appendChild(pre);
+  window.addEventListener('load', function () {
+    r.loadMs = Math.round(performance.now());
+    pre.textContent = JSON.stringify(r);
+  });
+})();
+</script>"#;
+
+/// How many times the page is loaded for its timing (the median is reported).
+const TIMED_LOADS: usize = 5;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
 fn chromium() -> Option<PathBuf> {
     ["chromium", "chromium-browser", "google-chrome"]
         .iter()
@@ -177,11 +203,32 @@ fn chromium_lays_out_the_whole_report_at_desktop_width() {
     let dom = String::from_utf8_lossy(&o.stdout);
     let m = measurements(&dom);
     let n = |k: &str| m[k].as_f64().unwrap();
-    // information for the reader of the test log (not assertions: speed is not tested)
+    // information for the reader of the test log (not assertions: speed is not tested): the
+    // page alone, loaded several times, with the machine's load average
+    let timed = dir.path().join("timed.html");
+    std::fs::write(&timed, html.replace("</body>", &format!("{TIMING}</body>"))).unwrap();
+    let loads: Vec<serde_json::Value> = (0..TIMED_LOADS)
+        .map(|k| {
+            let o = headless(&browser, &dir.path().join(format!("t{k}")))
+                .arg(format!("--window-size={WIDTH},900"))
+                .arg("--dump-dom")
+                .arg(format!("file://{}", timed.display()))
+                .output()
+                .unwrap();
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            measurements(&String::from_utf8_lossy(&o.stdout))
+        })
+        .collect();
+    let med = |k: &str| median(loads.iter().map(|t| t[k].as_f64().unwrap()).collect());
     eprintln!(
-        "index.html: {} bytes; headless Chromium at {WIDTH} px: parsed and laid out in {} ms, load event at {} ms",
+        "index.html: {} bytes; headless Chromium at {WIDTH} px, median of {TIMED_LOADS} loads: parsed in {} ms, laid out at {} ms, load event at {} ms (load average {}); with the checks above: load event at {} ms",
         html.len(),
-        m["parsedMs"],
+        med("parsedMs"),
+        med("layoutMs"),
+        med("loadMs"),
+        std::fs::read_to_string("/proc/loadavg")
+            .map(|l| l.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+            .unwrap_or_else(|_| "unknown".into()),
         m["loadMs"]
     );
     assert_eq!(n("innerWidth"), WIDTH as f64, "window width: {m}");
