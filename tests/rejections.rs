@@ -2,9 +2,10 @@
 //! snippet, the field path the error must name, the line (marked `# <-` in the snippet) and a
 //! fragment of the message. The CLI tests keep a few end-to-end cases for the exit codes.
 
-use gearcrack::experiment::InputError;
+mod common;
+
+use common::load;
 use gearcrack::study;
-use std::path::{Path, PathBuf};
 
 /// An experiment with two sweeps (`clp`: CLP 0, 45 on tooth #1; `s2`: scenario 2 with three
 /// cracked teeth) and a crack-case table, plus the given sections.
@@ -26,20 +27,6 @@ fn output(o: &str) -> String {
 }
 fn claim(c: &str) -> String {
     doc("", "", "", c)
-}
-
-fn load(dir: &Path, name: &str, body: &str) -> Result<(), InputError> {
-    let base = dir.join("base");
-    std::fs::create_dir_all(&base).unwrap();
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    std::fs::copy(
-        root.join("experiments/base/paper.yaml"),
-        base.join("paper.yaml"),
-    )
-    .unwrap();
-    let p = dir.join(name);
-    std::fs::write(&p, body).unwrap();
-    study::load_all(&[p]).map(|_| ())
 }
 
 /// A 2 × 2 grid `g` over the shaft frequency and the CLP.
@@ -525,6 +512,45 @@ fn cases() -> Vec<(&'static str, String, &'static str, &'static str)> {
             ),
             "outputs[1].x",
             "give `series: operating.shaft_frequency_hz`",
+        ),
+        (
+            "spectral peak trend x: not an axis of every sweep",
+            doc(
+                "",
+                GRID,
+                &format!(
+                    "  - {{kind: spectral_peak_trend, id: p, sweeps: [g, clp], signal: residual, quantity: value, x: crack.clp_percent, series: operating.shaft_frequency_hz}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].series",
+            "is not a parameter grid",
+        ),
+        (
+            "spectral peak trend x: other axes would mix into one line",
+            doc(
+                "",
+                GRID,
+                &format!(
+                    "  - {{kind: spectral_peak_trend, id: p, sweeps: [g], signal: residual, quantity: value, x: crack.clp_percent}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].x",
+            "give `series: operating.shaft_frequency_hz`",
+        ),
+        (
+            "spectral peak trend: a fit of more degrees than a line's points",
+            doc(
+                "",
+                GRID,
+                &format!(
+                    "  - {{kind: spectral_peak_trend, id: p, sweeps: [g], signal: residual, quantity: value, series: operating.shaft_frequency_hz, fit_degree: 2}}{r}\n"
+                ),
+                "",
+            ),
+            "outputs[1].fit_degree",
+            "needs more than 2 cases per line",
         ),
         (
             "noise sensitivity over a grid of operating points",
@@ -1407,7 +1433,7 @@ fn every_rejection_names_field_line_and_reason() {
             .map(|k| k + 1);
         let name = format!("case{i}.yaml");
         let got = match load(dir.path(), &name, &yaml) {
-            Ok(()) => {
+            Ok(_) => {
                 failures.push(format!("{what}: accepted"));
                 continue;
             }
