@@ -13,11 +13,13 @@
 //! healthy signal that this case's residual subtracts. Every (seed, case, realisation) therefore
 //! has its own independent, reproducible stream, whatever order or thread the cases run in.
 //!
+//! The keystream is computed sixteen blocks at a time in SIMD registers (module `chacha`),
+//! word for word that of `ChaCha20Rng` (its tests compare the two).
+//!
 //! Standard normal deviates are `rand_distr::StandardNormal` (rand_distr 0.6, ziggurat), drawn
 //! for samples 0, 1, …, N−1 in order; noise = σ · deviate.
 
-use rand_chacha::ChaCha20Rng;
-use rand_chacha::rand_core::SeedableRng;
+use super::chacha::ChaCha20;
 use rand_distr::{Distribution, StandardNormal};
 
 /// Realisation index of n₁: the noise added to a case's own clean signal (docs/model.md §4.8).
@@ -76,7 +78,7 @@ pub fn noise_sigma(x: &[f64], snr_db: f64) -> Result<f64, NoiseError> {
 /// module documentation for the exact derivation).
 #[derive(Debug, Clone)]
 pub struct NoiseSource {
-    rng: ChaCha20Rng,
+    rng: ChaCha20,
     seed: u64,
     stream: u64,
 }
@@ -86,8 +88,9 @@ impl NoiseSource {
     pub fn new(seed: u64, stream: u64) -> Self {
         let mut key = [0u8; 32];
         key[..8].copy_from_slice(&seed.to_le_bytes());
-        let mut rng = ChaCha20Rng::from_seed(key);
-        rng.set_stream(stream);
+        // the keystream of `ChaCha20Rng::from_seed(key)` after `set_stream(stream)`, computed
+        // sixteen blocks at a time (module `chacha`, tested word for word against it)
+        let rng = ChaCha20::new(key, stream);
         NoiseSource { rng, seed, stream }
     }
 
@@ -107,6 +110,7 @@ impl NoiseSource {
     }
 
     /// The next standard normal deviate.
+    #[inline]
     pub fn standard_normal(&mut self) -> f64 {
         StandardNormal.sample(&mut self.rng)
     }
@@ -367,6 +371,8 @@ fn check_lengths(faulty: &[f64], healthy: &[f64]) -> Result<(), NoiseError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand_chacha::ChaCha20Rng;
+    use rand_chacha::rand_core::SeedableRng;
     use std::f64::consts::PI;
 
     const N: usize = 20_000;
