@@ -114,11 +114,8 @@ impl ChaCha20 {
 #[inline(always)]
 fn blocks(key: &[u32; 8], stream: &[u32; 2], counter: u64, out: &mut [[u32; BLOCKS]; WORDS]) {
     let mut init = [[0u32; BLOCKS]; WORDS];
-    for b in 0..BLOCKS {
-        let c = counter.wrapping_add(b as u64);
-        init[12][b] = c as u32;
-        init[13][b] = (c >> 32) as u32;
-    }
+    init[12] = std::array::from_fn(|b| counter.wrapping_add(b as u64) as u32);
+    init[13] = std::array::from_fn(|b| (counter.wrapping_add(b as u64) >> 32) as u32);
     for w in 0..4 {
         init[w] = [SIGMA[w]; BLOCKS];
     }
@@ -148,6 +145,8 @@ fn blocks(key: &[u32; 8], stream: &[u32; 2], counter: u64, out: &mut [[u32; BLOC
 /// The ChaCha quarter round on words a, b, c, d of every lane.
 #[inline(always)]
 fn quarter(x: &mut [[u32; BLOCKS]; WORDS], a: usize, b: usize, c: usize, d: usize) {
+    // lane l of three rows of `x` at once
+    #[allow(clippy::needless_range_loop)]
     #[inline(always)]
     fn add_xor_rot(x: &mut [[u32; BLOCKS]; WORDS], a: usize, b: usize, d: usize, r: u32) {
         for l in 0..BLOCKS {
