@@ -524,6 +524,38 @@ fn cases() -> Vec<(&'static str, String, &'static str, &'static str)> {
             "case 1",
         ),
         (
+            "trend sweeps: unknown sweep",
+            output(&format!(
+                "  - {{kind: indicator_trend, id: i, sweeps: [clp, nope], signal: residual, quantity: value}}{r}\n"
+            )),
+            "outputs[1].sweeps[1]",
+            "no sweep has the id `nope`",
+        ),
+        (
+            "trend sweeps: both sweep and sweeps",
+            output(&format!(
+                "  - {{kind: indicator_trend, id: i, sweep: clp, sweeps: [clp], signal: residual, quantity: value}}{r}\n"
+            )),
+            "outputs[1].sweeps",
+            "not both",
+        ),
+        (
+            "trend sweeps: neither sweep nor sweeps",
+            output(&format!(
+                "  - {{kind: indicator_trend, id: i, signal: residual, quantity: value}}{r}\n"
+            )),
+            "outputs[1]",
+            "missing field `sweep` (or `sweeps`)",
+        ),
+        (
+            "trend sweeps: different x axes",
+            output(&format!(
+                "  - {{kind: indicator_trend, id: i, sweeps: [clp, s2], signal: residual, quantity: value}}{r}\n"
+            )),
+            "outputs[1].sweeps[1]",
+            "cannot share one plot",
+        ),
+        (
             "trend x: not an axis",
             doc(
                 "",
