@@ -166,17 +166,23 @@ pub(super) fn swatch<DB: DrawingBackend>(
 /// Colours: a known indicator keeps its colour across the page (unless the figure shows it more
 /// than once); construction lines are grey; envelopes and fits take their series' colour.
 pub(super) fn looks(series: &[Series]) -> Vec<Look> {
+    // "RMS" or "RMS, <sweep label>" (a sweep drawn over another, in its own style)
     let key = |s: &Series| -> Option<usize> {
-        let word = s.name.split_whitespace().next()?;
+        let word = s.name.split_whitespace().next()?.trim_end_matches(',');
         INDICATOR_COLOURS
             .iter()
             .find(|(n, _)| *n == word)
             .map(|(_, c)| *c)
     };
     let principal: Vec<&Series> = series.iter().filter(|s| owns_colour(s)).collect();
-    let keyed: Vec<Option<usize>> = principal.iter().map(|s| key(s)).collect();
+    // every principal series an indicator, each (indicator, style) once: an indicator drawn
+    // for two sweeps keeps its colour, the sweeps told apart by their style
+    let keyed: Vec<Option<(usize, u8)>> = principal
+        .iter()
+        .map(|s| key(s).map(|k| (k, s.style as u8)))
+        .collect();
     let distinct = {
-        let mut k: Vec<usize> = keyed.iter().flatten().copied().collect();
+        let mut k: Vec<(usize, u8)> = keyed.iter().flatten().copied().collect();
         let n = k.len();
         k.sort_unstable();
         k.dedup();

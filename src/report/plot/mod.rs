@@ -703,4 +703,28 @@ mod tests {
         let fit = line("degree-1 fit", SeriesStyle::Envelope, vec![1.0, 2.0]);
         assert!(in_legend(&fit));
     }
+
+    #[test]
+    fn an_indicator_of_two_sweeps_keeps_its_colour_in_both_styles() {
+        let l = looks(&[
+            line("RMS, model A", SeriesStyle::LineMarkers, vec![1.0, 2.0]),
+            line("KU, model A", SeriesStyle::LineMarkers, vec![1.0, 2.0]),
+            line("RMS, model B", SeriesStyle::Dashed, vec![1.0, 2.0]),
+            line("KU, model B", SeriesStyle::Dashed, vec![1.0, 2.0]),
+        ]);
+        let alone = looks(&[
+            line("KU", SeriesStyle::LineMarkers, vec![1.0, 2.0]),
+            line("RMS", SeriesStyle::LineMarkers, vec![1.0, 2.0]),
+        ]);
+        assert_eq!(l[0].colour, l[2].colour);
+        assert_eq!(l[1].colour, l[3].colour);
+        assert_eq!(l[0].colour, alone[1].colour);
+        assert_ne!(l[0].colour, l[1].colour);
+        // the same indicator twice in one style: no indicator colours (lines would merge)
+        let same = looks(&[
+            line("RMS, model A", SeriesStyle::LineMarkers, vec![1.0, 2.0]),
+            line("RMS, model B", SeriesStyle::LineMarkers, vec![1.0, 2.0]),
+        ]);
+        assert_ne!(same[0].colour, same[1].colour);
+    }
 }
