@@ -51,8 +51,9 @@ pub fn figure_csv(fig: &Figure) -> String {
             field(&fig.y_label)
         );
         for s in &fig.series {
+            let name = field(&s.name);
             for (x, y) in s.x.iter().zip(&s.y) {
-                let _ = writeln!(out, "{},{x},{y}", field(&s.name));
+                let _ = writeln!(out, "{name},{x},{y}");
             }
         }
     }

@@ -119,12 +119,33 @@ pub fn write_into(
     meta: &RunMeta,
     out: &paths::OutputGuard,
 ) -> Result<(), ReportError> {
+    use rayon::prelude::*;
     let svgs = render_figures(results)?;
-    let page = html::render(results, &svgs, meta).map_err(ReportError::Render)?;
-    let json = results_json(results)?;
+    // the page, results.json and the figures' CSV files are independent: built side by side
+    let ((page, json), csvs) = rayon::join(
+        || {
+            rayon::join(
+                || html::render(results, &svgs, meta).map_err(ReportError::Render),
+                || results_json(results),
+            )
+        },
+        || {
+            results
+                .experiments
+                .par_iter()
+                .map(|e| {
+                    e.figures
+                        .par_iter()
+                        .map(csv::figure_csv)
+                        .collect::<Vec<_>>()
+                })
+                .collect::<Vec<_>>()
+        },
+    );
+    let (page, json) = (page?, json?);
     out.write(|dir| -> Result<(), ReportError> {
-        for (e, figs) in results.experiments.iter().zip(&svgs) {
-            for (f, svg) in e.figures.iter().zip(figs) {
+        for ((e, figs), csvs) in results.experiments.iter().zip(&svgs).zip(&csvs) {
+            for ((f, svg), csv) in e.figures.iter().zip(figs).zip(csvs) {
                 let svg_path = dir.join(paths::figure_svg(&e.id, &f.id));
                 let csv_path = dir.join(paths::figure_csv(&e.id, &f.id));
                 for p in [&svg_path, &csv_path] {
@@ -133,7 +154,7 @@ pub fn write_into(
                     }
                 }
                 std::fs::write(svg_path, svg)?;
-                std::fs::write(csv_path, csv::figure_csv(f))?;
+                std::fs::write(csv_path, csv)?;
             }
         }
         std::fs::write(paths::results_json(dir), &json)?;
