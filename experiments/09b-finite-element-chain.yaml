@@ -1,6 +1,6 @@
-title: "Finite-element stiffness in the chain: the paper's Fig. 22 with model.stiffness_method = finite_element"
+title: "Finite-element stiffness in the chain: the paper's Fig. 22 with the finite-element tooth stiffness"
 description: |
-  Experiment 03 at CLP 0, 25 and 45 % with `model.stiffness_method: finite_element`: the FE
+  Experiment 03 at CLP 0, 25 and 45 % with the single-tooth stiffness by finite elements: the FE
   centre-line K_i of pinion and gear at AR = i/8, a sixth-degree fit, Hertz constant
   (docs/model.md §3.5). `gearcrack report --stiffness-method finite_element` reruns every claim.
 base: base/paper.yaml

@@ -65,7 +65,7 @@ const MEASURE: &str = r#"<script>
     var tag = walk.currentNode.parentNode.nodeName.toLowerCase();
     if (tag !== 'script' && tag !== 'style') text += walk.currentNode.nodeValue + ' ';
   }
-  r.jargon = (text.match(/.{0,40}(\bspec\b|\[U\]|\b[a-z]+_[a-z_]+\.[a-z_]+\b).{0,20}/g) || []);
+  r.jargon = (text.match(/.{0,40}(\bspec\b|\[U\]|\b[a-z]+_[a-z_]+\.[a-z_]+\b|\b(model|simulation|operating|analysis|crack|sweeps)\.(?!(md|yaml)\b)[a-z_]+\b).{0,20}/g) || []);
   var pre = document.createElement('pre');
   pre.id = 'measure';
   // the time to here (the page parsed and laid out) and, once it fires, to the load event:

@@ -158,7 +158,7 @@ fn dynamics_and_signals(exp: &Experiment, m: &ModelOptions) -> Vec<Assumption> {
         a(
             "fixed",
             "—",
-            "Potential-energy stiffness instead of the paper's SolidWorks FE study (unless model.stiffness_method says finite_element); Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (docs/model.md §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (docs/model.md §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
+            "Potential-energy stiffness instead of the paper's SolidWorks FE study (unless the experiment sets the finite-element stiffness method); Hertz stiffness πEL/(4(1−ν²)); gear tooth stiffness from the same model, healthy (P16); crack on the loaded flank of the driving pinion, uniform through the face width (docs/model.md §3.1); scenarios 1 and 3 crack teeth #1, #3, #5, … (docs/model.md §3.4); excitation at the nominal pinion angle (P11); eq. (18) with −F_m and eq. (20) with I2 (P1); linear mesh law without separation (P13); CF = Peak/RMS (P5), CF_std reported too; natural logarithm in Talaf and Thikat, Peak in metres (P7, N11).",
         ),
         a(
             "simulation.seed",

@@ -101,7 +101,7 @@ impl StiffnessRatio {
     /// The figure note under `finite_element`.
     fn fe_note(&self) -> String {
         let mut note = format!(
-            "model.stiffness_method: finite_element. Markers: the finite-element centre-line \
+            "Stiffness method: finite elements. Markers: the finite-element centre-line \
              single-tooth stiffness K_i (docs/model.md §3.5) at the {CHAIN_POSITIONS} positions \
              AR = i/{} the chain uses; lines: the chain's degree-{FIT_DEGREE} least-squares fit of \
              K_i/K_max (paper §3, Table 3), the single-tooth stiffness that enters the mesh \
@@ -110,7 +110,7 @@ impl StiffnessRatio {
         );
         if self.positions as usize != CHAIN_POSITIONS || self.fit_degree as usize != FIT_DEGREE {
             note.push_str(&format!(
-                " The output's positions ({}) and fit_degree ({}) apply to the potential-energy \
+                " The output's load positions ({}) and fit degree ({}) apply to the potential-energy \
                  method only.",
                 self.positions, self.fit_degree
             ));
@@ -268,7 +268,7 @@ impl Kind for StiffnessRatio {
             f.notes.push(self.fe_note());
         } else {
             f.notes.push(format!(
-            "Potential-energy single-tooth stiffness (bending, shear, axial, fillet foundation; no Hertz) at {positions} load positions of equal {} angle from the start of the involute to the tip (AR definition `model.angle_ratio`: {}; docs/model.md §2.8). The paper used a SolidWorks FE model here.",
+            "Potential-energy single-tooth stiffness (bending, shear, axial, fillet foundation; no Hertz) at {positions} load positions of equal {} angle from the start of the involute to the tip (angle-ratio definition: {}; docs/model.md §2.8). The paper used a SolidWorks FE model here.",
             match ar { AngleRatio::Roll => "roll", AngleRatio::Polar => "polar" },
             match ar { AngleRatio::Roll => "θ = roll angle α1 + α2", AngleRatio::Polar => "θ = polar angle inv(α_r)" },
         ));
@@ -306,7 +306,7 @@ mod tests {
         let r = run("finite_element");
         let f = &r.figures[0];
         assert!(f.title.contains("finite elements"), "{}", f.title);
-        assert!(f.notes[0].contains("finite_element"), "{}", f.notes[0]);
+        assert!(f.notes[0].contains("Stiffness method: finite elements"), "{}", f.notes[0]);
         // The FE stiffness by another route: the FE model's nine-position comparison.
         let exp = crate::experiment::paper();
         let pem =
