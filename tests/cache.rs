@@ -5,26 +5,17 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+mod common;
+
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_gearcrack"))
 }
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
 fn experiment(dir: &Path, clps: &str) -> PathBuf {
-    let base = dir.join("base");
-    std::fs::create_dir_all(&base).unwrap();
-    std::fs::copy(
-        root().join("experiments/base/paper.yaml"),
-        base.join("paper.yaml"),
-    )
-    .unwrap();
-    let p = dir.join("cached.yaml");
-    std::fs::write(
-        &p,
-        format!(
+    common::experiment_file(
+        dir,
+        "cached.yaml",
+        &format!(
             "title: cache
 base: base/paper.yaml
 sweeps:
@@ -35,8 +26,6 @@ outputs:
 "
         ),
     )
-    .unwrap();
-    p
 }
 
 /// (reused, computed, rejected) from the run summary, and the results.json.

@@ -4,6 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+mod common;
+
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_gearcrack"))
 }
@@ -24,19 +26,7 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-/// An experiment file in a temporary directory, with the base file beside it.
-fn experiment_file(dir: &Path, name: &str, body: &str) -> PathBuf {
-    let base_dir = dir.join("base");
-    std::fs::create_dir_all(&base_dir).unwrap();
-    std::fs::copy(
-        root().join("experiments/base/paper.yaml"),
-        base_dir.join("paper.yaml"),
-    )
-    .unwrap();
-    let p = dir.join(name);
-    std::fs::write(&p, body).unwrap();
-    p
-}
+use common::experiment_file;
 
 const GOOD: &str = "title: t
 base: base/paper.yaml

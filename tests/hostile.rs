@@ -2,13 +2,11 @@
 //! with the expected exit code and a message naming the file, field or option, never a panic or
 //! an abort, and never quoting a file that is not YAML.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+mod common;
 
 /// Runs gearcrack with a deadline; returns (exit code, stdout, stderr).
 fn gearcrack(args: &[&std::ffi::OsStr], cwd: &Path) -> (Option<i32>, String, String) {
@@ -46,12 +44,7 @@ fn gearcrack(args: &[&std::ffi::OsStr], cwd: &Path) -> (Option<i32>, String, Str
 /// A directory with `base/paper.yaml` and the experiment `exp.yaml` (raw bytes).
 fn setup(body: &[u8]) -> tempfile::TempDir {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::create_dir_all(dir.path().join("base")).unwrap();
-    std::fs::copy(
-        root().join("experiments/base/paper.yaml"),
-        dir.path().join("base/paper.yaml"),
-    )
-    .unwrap();
+    common::with_base(dir.path());
     std::fs::write(dir.path().join("exp.yaml"), body).unwrap();
     dir
 }

@@ -6,6 +6,8 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
+mod common;
+
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_gearcrack"))
 }
@@ -80,15 +82,7 @@ fn assert_no_leftovers(dir: &Path) {
     assert!(left.is_empty(), "left behind: {left:?}");
 }
 
-/// `base/paper.yaml` in `dir`, for experiment files written there (`base: base/paper.yaml`).
-fn with_base(dir: &Path) {
-    std::fs::create_dir_all(dir.join("base")).unwrap();
-    std::fs::copy(
-        root().join("experiments/base/paper.yaml"),
-        dir.join("base/paper.yaml"),
-    )
-    .unwrap();
-}
+use common::with_base;
 
 /// A directory of user files that must survive.
 fn user_files(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {

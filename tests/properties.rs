@@ -17,22 +17,15 @@ use proptest::test_runner::RngSeed;
 /// Every property runs on the same generated cases each time, so that a CI run is reproducible
 /// (a new seed explores new cases: change it on purpose, never per run).
 const FIXED_SEED: RngSeed = RngSeed::Fixed(0x6765_6172_6372_6163);
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+mod common;
 
 /// A temporary experiments folder with the paper's base file.
 fn experiments_dir() -> tempfile::TempDir {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::create_dir(dir.path().join("base")).unwrap();
-    std::fs::copy(
-        root().join("experiments/base/paper.yaml"),
-        dir.path().join("base/paper.yaml"),
-    )
-    .unwrap();
+    common::with_base(dir.path());
     dir
 }
 

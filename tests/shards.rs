@@ -5,12 +5,10 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+mod common;
+
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_gearcrack"))
-}
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 /// A sweep of seven crack states with a time signal, a spectrum and a trend: kept signals and
@@ -34,16 +32,7 @@ claims:
 ";
 
 fn experiment(dir: &Path) -> PathBuf {
-    let base = dir.join("base");
-    std::fs::create_dir_all(&base).unwrap();
-    std::fs::copy(
-        root().join("experiments/base/paper.yaml"),
-        base.join("paper.yaml"),
-    )
-    .unwrap();
-    let p = dir.join("shards.yaml");
-    std::fs::write(&p, SWEEPS).unwrap();
-    p
+    common::experiment_file(dir, "shards.yaml", SWEEPS)
 }
 
 fn ok(o: Output) -> Output {

@@ -4,22 +4,14 @@
 
 use gearcrack::results::ExperimentResult;
 use gearcrack::study;
-use std::path::{Path, PathBuf};
+use std::path::Path;
+
+mod common;
 
 /// Writes `body` as `<name>.yaml` next to a copy of the paper's base file and loads it through
 /// the study (with the preflight).
 fn load(dir: &Path, name: &str, body: &str) -> gearcrack::experiment::Experiment {
-    let base = dir.join("base");
-    std::fs::create_dir_all(&base).unwrap();
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    std::fs::copy(
-        root.join("experiments/base/paper.yaml"),
-        base.join("paper.yaml"),
-    )
-    .unwrap();
-    let p = dir.join(format!("{name}.yaml"));
-    std::fs::write(&p, body).unwrap();
-    study::load_all(&[p]).unwrap().remove(0)
+    common::load(dir, &format!("{name}.yaml"), body).unwrap()
 }
 
 const PAIR: &str = "  pinion: {teeth: 20, mass_kg: 0.19729, inertia_kg_m2: 3.9458e-5}

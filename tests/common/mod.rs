@@ -1,11 +1,14 @@
-//! Helpers shared by the integration tests that load experiments in process.
+//! Helpers shared by the integration tests that write experiment files (each test crate uses
+//! some of them).
+#![allow(dead_code)]
 
 use gearcrack::experiment::{Experiment, InputError};
 use gearcrack::study;
 use std::path::{Path, PathBuf};
 
-/// Writes `body` as `dir/name` next to a copy of the paper's base file (`base/paper.yaml`).
-pub fn experiment_file(dir: &Path, name: &str, body: &str) -> PathBuf {
+/// Copies the paper's base file to `dir/base/paper.yaml`, for experiment files written in `dir`
+/// (`base: base/paper.yaml`).
+pub fn with_base(dir: &Path) {
     let base = dir.join("base");
     std::fs::create_dir_all(&base).unwrap();
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
@@ -14,6 +17,11 @@ pub fn experiment_file(dir: &Path, name: &str, body: &str) -> PathBuf {
         base.join("paper.yaml"),
     )
     .unwrap();
+}
+
+/// Writes `body` as `dir/name` next to a copy of the paper's base file (`base/paper.yaml`).
+pub fn experiment_file(dir: &Path, name: &str, body: &str) -> PathBuf {
+    with_base(dir);
     let p = dir.join(name);
     std::fs::write(&p, body).unwrap();
     p
