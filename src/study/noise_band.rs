@@ -101,18 +101,22 @@ fn draw<'a>(
         SignalKind::Original => noise::NoisySignal::Original,
         SignalKind::Residual => noise::NoisySignal::Residual,
     };
+    // each case's reference clean signal with the σ of its noise at the case's own SNR, the
+    // same under every seed
+    let healthy: Vec<noise::HealthySignal<'_>> = (0..cases.len())
+        .map(|c| noise::HealthySignal::new(&cases.get(reference(c))?.clean, snr(c)).ok())
+        .collect::<Option<_>>()?;
     (0..SEEDS)
         .into_par_iter()
         .map(|k| {
             // one noisy signal of case `c` under this seed into `x`, against its reference's
-            // clean signal at the case's own SNR (as the analysis draws it)
+            // clean signal (as the analysis draws it)
             let draw_into = |c: usize, x: &mut Vec<f64>| -> Option<()> {
                 let sc: &SignalCase = cases.get(c)?;
-                let healthy =
-                    noise::HealthySignal::new(&cases.get(reference(c))?.clean, snr(c)).ok()?;
                 let seed = exp.simulation_of(sweep, c).seed.wrapping_add(k);
                 let key = noise_case_key(sweep, c);
-                noise::noisy_signal_into(&sc.clean, &healthy, snr(c), seed, key, which, x).ok()
+                noise::noisy_signal_into(&sc.clean, healthy.get(c)?, snr(c), seed, key, which, x)
+                    .ok()
             };
             // as `case_indicators`: a reference against its own RMS, the others against their
             // reference's noisy signal of this seed, whose moments are computed once
