@@ -120,4 +120,11 @@ impl Needs {
         let field = self.path(name);
         self.cracks.push((field, self.sweep, length));
     }
+
+    /// [`Needs::crack`] for each length of the list field `name` (`name[k]`).
+    pub fn crack_list(&mut self, name: &str, lengths: &[f64]) {
+        for (k, &q) in lengths.iter().enumerate() {
+            self.crack(&format!("{name}[{k}]"), q);
+        }
+    }
 }

@@ -96,9 +96,7 @@ impl Kind for StiffnessMethods {
     fn needs(&self, n: &mut Needs) {
         n.sweep = self.sweep;
         n.stiffness = true;
-        for (k, &q) in self.lengths.iter().enumerate() {
-            n.crack(&format!("clp_percent[{k}]"), q);
-        }
+        n.crack_list("clp_percent", &self.lengths);
     }
 
     fn analyse(&self, d: &StudyData) -> Result<Self::Data, StudyError> {
