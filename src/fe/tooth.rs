@@ -458,13 +458,18 @@ impl FeToothModel {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Elasticity;
+    use crate::params::{Elasticity, ModelOptions};
     use std::sync::OnceLock;
 
     fn model_with(settings: MeshSettings, elasticity: Elasticity) -> FeToothModel {
+        model_of(settings, |opts| opts.elasticity = elasticity)
+    }
+
+    /// The paper's FE tooth model with its model options edited by `edit`.
+    fn model_of(settings: MeshSettings, edit: impl FnOnce(&mut ModelOptions)) -> FeToothModel {
         let exp = crate::experiment::paper();
         let mut opts = exp.model.clone();
-        opts.elasticity = elasticity;
+        edit(&mut opts);
         let pem = StiffnessModel::new(&exp.pair, &exp.crack_path, &opts).unwrap();
         FeToothModel::new(
             &pem,
@@ -496,16 +501,9 @@ mod tests {
         let exp = crate::experiment::paper();
         let pl = exp.crack_path.path_length;
         let with = |fe_crack: FeCrack| {
-            let mut opts = exp.model.clone();
-            opts.fe_crack = fe_crack;
-            let pem = StiffnessModel::new(&exp.pair, &exp.crack_path, &opts).unwrap();
-            FeToothModel::new(
-                &pem,
-                &exp.pair,
-                &exp.crack_path,
-                exp.operating.input_torque,
-                MeshSettings::converged().scaled(2.0),
-            )
+            model_of(MeshSettings::converged().scaled(2.0), |opts| {
+                opts.fe_crack = fe_crack
+            })
         };
         let (slit, notch) = (with(FeCrack::Slit), with(FeCrack::Notch));
         for clp in [25.0, 45.0] {
