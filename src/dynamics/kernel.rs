@@ -1,28 +1,36 @@
-//! The production integration kernel: the (y1, y2, q) subsystem of the six-DOF model, written
-//! once over a number type so that one case ([`f64`]) and a batch of cases side by side in SIMD
-//! lanes ([`Lanes`]) run exactly the same floating-point operations (paper eqs. (17)–(20)
-//! corrected, docs/model.md §4.4–§4.7).
+//! The production integration kernel: the (y1, y2, δ) subsystem of the six-DOF model, written
+//! once over a number type so that one case ([`f64`], or one SSE lane) and a batch of cases side
+//! by side in SIMD lanes ([`Lanes`]) run exactly the same floating-point operations (paper eqs.
+//! (17)–(20) corrected, docs/model.md §4.4–§4.7).
 //!
 //! Why a subsystem: in the production coordinates (x1, x2, y1, y2, q, p) of docs/model.md §4.5
 //! the mesh force F_m = K_T δ + C_T δ̇ with δ = q − y1 + y2 involves y1, y2, q only, and so do
 //! ÿ1, ÿ2 and q̈ (paper eqs. (17)–(20): the friction forces and moments enter them through the
 //! excitation and F_m alone). The coordinates x1, x2 (paper eqs. (15)–(16)) and p are driven by
-//! the excitation and F_m but feed nothing back. The recorded outputs (y1 and F_m) are therefore
-//! the same numbers, bit for bit, whether x1, x2, p are integrated alongside or not; the tests
-//! compare this kernel with the full twelve-state right-hand side [`super::model::Lumped::rhs`].
+//! the excitation and F_m but feed nothing back, so the recorded outputs (y1 and F_m) do not
+//! need them.
+//!
+//! The kernel integrates that subsystem in the coordinates (y1, y2, δ), so that F_m costs two
+//! products and a sum at every stage, with RK4 written in the time t/(Δt/2) (see [`step`]), so
+//! that the stage states need no multiplications by the step. This is the same RK4 in other
+//! coordinates and another order of operations: the tests compare it with the full
+//! twelve-state right-hand side [`super::model::Lumped::rhs`] integrated literally, which it
+//! matches to a few units in the last place (relative gap ≈ 3e-15).
 
 use super::model::{Excitation, Lumped};
-use super::rk4::{Real, integrate};
+use super::rk4::{Real, integrate_steps};
 use std::ops::{Add, Mul, Sub};
 
-/// Number of states of the (y1, y2, q) subsystem: (y1, y2, q, ẏ1, ẏ2, q̇).
+/// Number of states of the subsystem: (y1, y2, δ, ẏ1, ẏ2, δ̇) with the mesh deflection
+/// δ = q − y1 + y2 in place of q (docs/model.md §4.5), so that F_m = K_T δ + C_T δ̇ needs no
+/// sums of coordinates at every stage.
 pub(crate) const REDUCED: usize = 6;
 const Y1: usize = 0;
 const Y2: usize = 1;
-const Q: usize = 2;
+const D: usize = 2;
 const VY1: usize = 3;
 const VY2: usize = 4;
-const VQ: usize = 5;
+const VD: usize = 5;
 
 /// `L` independent numbers operated on lane by lane (each lane sees the scalar operation, so a
 /// lane's result is bit-identical to the scalar computation); laid out so that the compiler
@@ -65,37 +73,51 @@ impl<const L: usize> Lanes<L> {
     }
 }
 
-/// The coefficients of the subsystem's right-hand side (derived from [`Lumped`]).
+/// The coefficients of the subsystem's right-hand side (derived from [`Lumped`]) in the scaled
+/// form the step integrates (see [`step`]): with σ = Δt/2, velocities are stored as w = σ v and
+/// accelerations enter as σ² a.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Coeffs<T> {
-    /// −K_B.
-    neg_kb: T,
-    cb: T,
+    /// −σ² K_B/m1 and σ C_B/m1: σ² ÿ1 = −σ² K_B/m1 y1 − σ C_B/m1 w1 + σ²/m1 F_m.
+    ky1: T,
+    cy1: T,
+    /// The same for the gear, paper eq. (18) corrected.
+    ky2: T,
+    cy2: T,
+    /// C_T/σ: F_m = K_T δ + C_T/σ w_δ.
     ct: T,
-    inv_m1: T,
-    inv_m2: T,
-    /// R_b1²/I1 + R_b2²/I2.
-    cq: T,
-    t1: T,
-    t2: T,
-    rb1_i1: T,
-    rb2_i2: T,
+    /// σ²/m1, σ²/m2.
+    fm1: T,
+    fm2: T,
+    /// σ² (R_b1²/I1 + R_b2²/I2 + 1/m1 + 1/m2): the coefficient of F_m in σ² δ̈ = σ² (q̈ − ÿ1 +
+    /// ÿ2) under the static friction load.
+    g: T,
+    /// σ² (R_b1/I1 T1 + R_b2/I2 T2): the F_m-free part of σ² q̈ under the dynamic friction
+    /// load, whose friction moments are proportional to F_m and enter the F_m coefficient.
+    d0: T,
 }
 
 impl Coeffs<f64> {
-    pub fn of(m: &Lumped) -> Self {
+    /// The coefficients of `m` for the step `h`.
+    pub fn of(m: &Lumped, h: f64) -> Self {
+        let sigma = 0.5 * h;
+        let s2 = sigma * sigma;
         Self {
-            neg_kb: -m.kb,
-            cb: m.cb,
-            ct: m.ct,
-            inv_m1: m.inv_m1,
-            inv_m2: m.inv_m2,
-            cq: m.cq,
-            t1: m.t1,
-            t2: m.t2,
-            rb1_i1: m.rb1_i1,
-            rb2_i2: m.rb2_i2,
+            ky1: -m.kb * m.inv_m1 * s2,
+            cy1: m.cb * m.inv_m1 * sigma,
+            ky2: -m.kb * m.inv_m2 * s2,
+            cy2: m.cb * m.inv_m2 * sigma,
+            ct: m.ct / sigma,
+            fm1: m.inv_m1 * s2,
+            fm2: m.inv_m2 * s2,
+            g: (m.cq + m.inv_m1 + m.inv_m2) * s2,
+            d0: (m.rb1_i1 * m.t1 + m.rb2_i2 * m.t2) * s2,
         }
+    }
+
+    /// The scaled velocity w = σ v of a velocity v.
+    pub fn scaled_velocity(h: f64, v: f64) -> f64 {
+        0.5 * h * v
     }
 }
 
@@ -104,16 +126,15 @@ impl<T: Copy> Coeffs<T> {
     #[inline(always)]
     fn map<U>(&self, f: impl Fn(T) -> U) -> Coeffs<U> {
         Coeffs {
-            neg_kb: f(self.neg_kb),
-            cb: f(self.cb),
+            ky1: f(self.ky1),
+            cy1: f(self.cy1),
+            ky2: f(self.ky2),
+            cy2: f(self.cy2),
             ct: f(self.ct),
-            inv_m1: f(self.inv_m1),
-            inv_m2: f(self.inv_m2),
-            cq: f(self.cq),
-            t1: f(self.t1),
-            t2: f(self.t2),
-            rb1_i1: f(self.rb1_i1),
-            rb2_i2: f(self.rb2_i2),
+            fm1: f(self.fm1),
+            fm2: f(self.fm2),
+            g: f(self.g),
+            d0: f(self.d0),
         }
     }
 }
@@ -122,31 +143,32 @@ impl<const L: usize> Coeffs<Lanes<L>> {
     /// Lane `l` holds the coefficients of `c[l]`.
     pub fn lanes(c: &[Coeffs<f64>; L]) -> Self {
         Self {
-            neg_kb: Lanes::gather(c, |c| c.neg_kb),
-            cb: Lanes::gather(c, |c| c.cb),
+            ky1: Lanes::gather(c, |c| c.ky1),
+            cy1: Lanes::gather(c, |c| c.cy1),
+            ky2: Lanes::gather(c, |c| c.ky2),
+            cy2: Lanes::gather(c, |c| c.cy2),
             ct: Lanes::gather(c, |c| c.ct),
-            inv_m1: Lanes::gather(c, |c| c.inv_m1),
-            inv_m2: Lanes::gather(c, |c| c.inv_m2),
-            cq: Lanes::gather(c, |c| c.cq),
-            t1: Lanes::gather(c, |c| c.t1),
-            t2: Lanes::gather(c, |c| c.t2),
-            rb1_i1: Lanes::gather(c, |c| c.rb1_i1),
-            rb2_i2: Lanes::gather(c, |c| c.rb2_i2),
+            fm1: Lanes::gather(c, |c| c.fm1),
+            fm2: Lanes::gather(c, |c| c.fm2),
+            g: Lanes::gather(c, |c| c.g),
+            d0: Lanes::gather(c, |c| c.d0),
         }
     }
 }
 
-/// What the subsystem needs of the excitation at one instant: K_T and the drive term
-/// R_b1/I1 (M1 + T1) − R_b2/I2 (M2 − T2) of q̈, whose friction moments scale with the normal
-/// load (docs/model.md §4.3, P2).
+/// What the subsystem needs of the excitation at one instant. σ² δ̈ is affine in F_m:
+/// σ² δ̈ = drive + (b2 − b1) − gain · F_m, with b1, b2 the bearing terms of σ² ÿ1, σ² ÿ2
+/// (docs/model.md §4.3–§4.5, P2).
 pub(crate) trait Forcing<T: Real>: Copy {
     fn kt(&self) -> T;
-    /// The drive term of q̈ when the mesh force is `fm`.
-    fn drive(&self, c: &Coeffs<T>, fm: T) -> T;
+    /// The part of σ² q̈ that does not depend on F_m.
+    fn drive(&self, c: &Coeffs<T>) -> T;
+    /// The coefficient of F_m in σ² δ̈.
+    fn gain(&self, c: &Coeffs<T>) -> T;
 }
 
-/// Static friction load F_N (paper eq. (8)): the drive term does not depend on the state and
-/// is tabulated.
+/// Static friction load F_N (paper eq. (8)): the friction moments do not depend on the state,
+/// and their drive term σ² (R_b1/I1 (M1 + T1) − R_b2/I2 (M2 − T2)) is tabulated.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C)]
 pub(crate) struct StaticForcing<T> {
@@ -154,13 +176,13 @@ pub(crate) struct StaticForcing<T> {
     pub drive: T,
 }
 
-/// Dynamic friction load F_m (docs/model.md P2): the moments per newton, scaled at every stage.
+/// Dynamic friction load F_m (docs/model.md P2): the moments M_i = m_i F_m per newton move
+/// into the F_m coefficient, gain = g − σ² (R_b1/I1 m1 − R_b2/I2 m2), tabulated.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C)]
 pub(crate) struct DynamicForcing<T> {
     pub kt: T,
-    pub m1: T,
-    pub m2: T,
+    pub gain: T,
 }
 
 impl Forcing<f64> for StaticForcing<f64> {
@@ -169,8 +191,12 @@ impl Forcing<f64> for StaticForcing<f64> {
         self.kt
     }
     #[inline(always)]
-    fn drive(&self, _: &Coeffs<f64>, _: f64) -> f64 {
+    fn drive(&self, _: &Coeffs<f64>) -> f64 {
         self.drive
+    }
+    #[inline(always)]
+    fn gain(&self, c: &Coeffs<f64>) -> f64 {
+        c.g
     }
 }
 
@@ -180,8 +206,12 @@ impl Forcing<f64> for DynamicForcing<f64> {
         self.kt
     }
     #[inline(always)]
-    fn drive(&self, c: &Coeffs<f64>, fm: f64) -> f64 {
-        drive(c, self.m1 * fm, self.m2 * fm)
+    fn drive(&self, c: &Coeffs<f64>) -> f64 {
+        c.d0
+    }
+    #[inline(always)]
+    fn gain(&self, _: &Coeffs<f64>) -> f64 {
+        self.gain
     }
 }
 
@@ -192,8 +222,12 @@ impl<V: Simd> Forcing<V> for StaticForcing<Lanes<LANES>> {
         V::load(&self.kt)
     }
     #[inline(always)]
-    fn drive(&self, _: &Coeffs<V>, _: V) -> V {
+    fn drive(&self, _: &Coeffs<V>) -> V {
         V::load(&self.drive)
+    }
+    #[inline(always)]
+    fn gain(&self, c: &Coeffs<V>) -> V {
+        c.g
     }
 }
 
@@ -203,58 +237,129 @@ impl<V: Simd> Forcing<V> for DynamicForcing<Lanes<LANES>> {
         V::load(&self.kt)
     }
     #[inline(always)]
-    fn drive(&self, c: &Coeffs<V>, fm: V) -> V {
-        drive(c, V::load(&self.m1) * fm, V::load(&self.m2) * fm)
+    fn drive(&self, c: &Coeffs<V>) -> V {
+        c.d0
+    }
+    #[inline(always)]
+    fn gain(&self, _: &Coeffs<V>) -> V {
+        V::load(&self.gain)
     }
 }
 
-/// R_b1/I1 (M1 + T1) − R_b2/I2 (M2 − T2): I1 θ̈1 + R_b1 F_m and I2 θ̈2 − R_b2 F_m of paper
-/// eqs. (19)–(20) corrected, combined into q̈ = R_b1 θ̈1 − R_b2 θ̈2 (docs/model.md §4.5).
-#[inline(always)]
-fn drive<T: Real>(c: &Coeffs<T>, mom1: T, mom2: T) -> T {
-    let drive1 = mom1 + c.t1;
-    let drive2 = mom2 - c.t2;
-    c.rb1_i1 * drive1 - c.rb2_i2 * drive2
-}
-
 impl StaticForcing<f64> {
-    /// The excitation `e` (per newton of normal load) under the static load F_N of `m`.
-    pub fn new(c: &Coeffs<f64>, m: &Lumped, e: &Excitation) -> Self {
+    /// The excitation `e` (per newton of normal load) under the static load F_N of `m`, for the
+    /// step `h`: σ² (R_b1/I1 (M1 + T1) − R_b2/I2 (M2 − T2)), from I1 θ̈1 + R_b1 F_m and
+    /// I2 θ̈2 − R_b2 F_m of paper eqs. (19)–(20) corrected, combined into q̈ = R_b1 θ̈1 − R_b2 θ̈2
+    /// (docs/model.md §4.5).
+    pub fn new(m: &Lumped, h: f64, e: &Excitation) -> Self {
+        let sigma = 0.5 * h;
+        let drive1 = e.m1 * m.f_n + m.t1;
+        let drive2 = e.m2 * m.f_n - m.t2;
         Self {
             kt: e.kt,
-            drive: drive(c, e.m1 * m.f_n, e.m2 * m.f_n),
+            drive: (m.rb1_i1 * drive1 - m.rb2_i2 * drive2) * (sigma * sigma),
         }
     }
 }
 
 impl DynamicForcing<f64> {
-    pub fn new(e: &Excitation) -> Self {
+    /// The excitation `e` under the dynamic load F_m, for the step `h`: σ² q̈ = d0 +
+    /// σ² (R_b1/I1 m1 − R_b2/I2 m2) F_m − σ² (R_b1²/I1 + R_b2²/I2) F_m.
+    pub fn new(c: &Coeffs<f64>, m: &Lumped, h: f64, e: &Excitation) -> Self {
+        let sigma = 0.5 * h;
         Self {
             kt: e.kt,
-            m1: e.m1,
-            m2: e.m2,
+            gain: c.g - (m.rb1_i1 * e.m1 - m.rb2_i2 * e.m2) * (sigma * sigma),
         }
     }
 }
 
-/// Mesh force F_m = K_T δ + C_T δ̇, δ = q − y1 + y2 (docs/model.md §4.4), subsystem state.
+/// Mesh force F_m = K_T δ + C_T δ̇ (docs/model.md §4.4) of a subsystem state (δ̇ = w_δ/σ).
 #[inline(always)]
 pub(crate) fn mesh_force<T: Real>(c: &Coeffs<T>, z: &[T; REDUCED], kt: T) -> T {
-    let delta = z[Q] - z[Y1] + z[Y2];
-    let ddelta = z[VQ] - z[VY1] + z[VY2];
-    kt * delta + c.ct * ddelta
+    kt * z[D] + c.ct * z[VD]
 }
 
-/// Paper eqs. (17)–(18) corrected and q̈ from (19)–(20) (docs/model.md §4.4, §4.5), the same
-/// operations as the twelve-state [`Lumped::rhs`].
+/// The right-hand side of the scaled subsystem at a stage state u, in the parts a step
+/// combines: F_m, the bearing terms b1 = −σ² K_B/m1 y1 − σ C_B/m1 w1 and b2 of paper eqs.
+/// (17)–(18) corrected, and the F_m-free part of σ² δ̈, bd = drive + b2 − b1 (δ̈ = q̈ − ÿ1 + ÿ2
+/// with q̈ from eqs. (19)–(20) corrected, docs/model.md §4.4–§4.5). Then σ² ÿ1 = b1 + σ²/m1 F_m,
+/// σ² ÿ2 = b2 − σ²/m2 F_m and σ² δ̈ = bd − gain F_m.
+#[derive(Clone, Copy)]
+struct Parts<T> {
+    fm: T,
+    b1: T,
+    b2: T,
+    bd: T,
+    gain: T,
+}
+
+impl<T: Real> Parts<T> {
+    #[inline(always)]
+    fn at<F: Forcing<T>>(c: &Coeffs<T>, u: &[T; REDUCED], e: &F) -> Self {
+        let b1 = c.ky1 * u[Y1] - c.cy1 * u[VY1];
+        let b2 = c.ky2 * u[Y2] - c.cy2 * u[VY2];
+        Self {
+            fm: mesh_force(c, u, e.kt()),
+            b1,
+            b2,
+            bd: e.drive(c) + (b2 - b1),
+            gain: e.gain(c),
+        }
+    }
+
+    /// σ times the derivative at u: (w1, w2, w_δ, σ² ÿ1, σ² ÿ2, σ² δ̈).
+    #[inline(always)]
+    fn derivative(&self, c: &Coeffs<T>, u: &[T; REDUCED]) -> [T; REDUCED] {
+        [
+            u[VY1],
+            u[VY2],
+            u[VD],
+            self.b1 + c.fm1 * self.fm,
+            self.b2 - c.fm2 * self.fm,
+            self.bd - self.gain * self.fm,
+        ]
+    }
+
+    /// base + s·(σ times the derivative at u), with the F_m terms distributed so that one
+    /// multiplication and one addition wait for F_m (`s` = (s, s σ²/m1, s σ²/m2)).
+    #[inline(always)]
+    fn advance(&self, base: &[T; REDUCED], u: &[T; REDUCED], s: [T; 3]) -> [T; REDUCED] {
+        let [s, s1, s2] = s;
+        [
+            base[Y1] + s * u[VY1],
+            base[Y2] + s * u[VY2],
+            base[D] + s * u[VD],
+            (base[VY1] + s * self.b1) + s1 * self.fm,
+            (base[VY2] + s * self.b2) - s2 * self.fm,
+            (base[VD] + s * self.bd) - (s * self.gain) * self.fm,
+        ]
+    }
+}
+
+/// One classical RK4 step of Δt (docs/model.md §4.7) from z, with the excitation at the step's
+/// start, middle and end. The subsystem is integrated in the time τ = t/σ, σ = Δt/2, with the
+/// velocities stored as w = σ v; with k = σ f the step reads k1 = k(z), k2 = k(z + k1),
+/// k3 = k(z + k2), k4 = k(z + 2 k3), z' = z + (k1 + 2 (k2 + k3))/3 + k4/3: RK4 with step Δt
+/// written without the multiplications by the step. Each stage state is formed by
+/// [`Parts::advance`].
 #[inline(always)]
-fn rhs<T: Real, F: Forcing<T>>(c: &Coeffs<T>, z: &[T; REDUCED], e: &F) -> [T; REDUCED] {
-    let (y1, y2, vy1, vy2, vq) = (z[Y1], z[Y2], z[VY1], z[VY2], z[VQ]);
-    let fm = mesh_force(c, z, e.kt());
-    let ay1 = (c.neg_kb * y1 - c.cb * vy1 + fm) * c.inv_m1; // (17)
-    let ay2 = (c.neg_kb * y2 - c.cb * vy2 - fm) * c.inv_m2; // (18) corrected
-    let aq = e.drive(c, fm) - c.cq * fm;
-    [vy1, vy2, vq, ay1, ay2, aq]
+fn step<T: Real, F: Forcing<T>>(c: &Coeffs<T>, z: &[T; REDUCED], e: [&F; 3]) -> [T; REDUCED] {
+    let scale = |s: f64| [T::splat(s), T::splat(s) * c.fm1, T::splat(s) * c.fm2];
+    let (one, two, third) = (scale(1.0), scale(2.0), scale(1.0 / 3.0));
+    let p1 = Parts::at(c, z, e[0]);
+    let k1 = p1.derivative(c, z);
+    let u2 = p1.advance(z, z, one);
+    let p2 = Parts::at(c, &u2, e[1]);
+    let k2 = p2.derivative(c, &u2);
+    let u3 = p2.advance(z, &u2, one);
+    let p3 = Parts::at(c, &u3, e[1]);
+    let k3 = p3.derivative(c, &u3);
+    let u4 = p3.advance(z, &u3, two);
+    let p4 = Parts::at(c, &u4, e[2]);
+    let base: [T; REDUCED] =
+        std::array::from_fn(|i| z[i] + third[0] * (k1[i] + two[0] * (k2[i] + k3[i])));
+    p4.advance(&base, &u4, third)
 }
 
 /// What a run of the kernel records of one case: y1 and F_m at the kept samples, the extremes
@@ -298,29 +403,82 @@ pub(crate) struct Schedule {
     pub h: f64,
 }
 
-/// Runs the subsystem for one case: `table` of forcings, initial subsystem state `z0`.
-pub(crate) fn run_single<F: Forcing<f64>>(
+/// A register type holding one number: [`f64`], or on x86-64 the low lane of an SSE register
+/// ([`x86::S1`]), whose operations the compiler keeps one per instruction instead of packing
+/// pairs of the step's scalar operations with shuffles.
+pub(crate) trait Scalar: Real {
+    fn get(self) -> f64;
+}
+
+impl Scalar for f64 {
+    #[inline(always)]
+    fn get(self) -> f64 {
+        self
+    }
+}
+
+/// Runs the subsystem for one case: `table` of forcings, initial subsystem state `z0`, in the
+/// number type `T`.
+#[inline(always)]
+fn run_single_in<T: Scalar, F: Forcing<T>>(
     c: &Coeffs<f64>,
     table: &[F],
     s: Schedule,
     z0: [f64; REDUCED],
     out: &mut Record<'_>,
 ) {
-    integrate(
+    let c = c.map(T::splat);
+    integrate_steps(
         table,
         s.samples,
-        s.h,
-        z0,
+        z0.map(T::splat),
         #[inline(always)]
-        |z, e| rhs(c, z, e),
+        |z, e| step(&c, z, e),
         #[inline(always)]
         |k, z, e| {
             if k >= s.first_kept {
-                out.put(z[Y1], mesh_force(c, z, e.kt()));
+                out.put(z[Y1].get(), mesh_force(&c, z, e.kt()).get());
             }
         },
     );
 }
+
+/// Runs the subsystem for one case: `table` of forcings, initial subsystem state `z0`. On
+/// x86-64 in the low lane of SSE registers (with the 32 registers of AVX-512 when the CPU has
+/// them), else in plain `f64`. Every path performs the same IEEE operations (no fused
+/// multiply-add), so the numbers do not depend on the path taken.
+pub(crate) fn run_single<F: SingleForcing>(
+    c: &Coeffs<f64>,
+    table: &[F],
+    s: Schedule,
+    z0: [f64; REDUCED],
+    out: &mut Record<'_>,
+    path: LanePath,
+) {
+    #[cfg(target_arch = "x86_64")]
+    if path == LanePath::Fastest {
+        if std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("avx512vl")
+        {
+            // SAFETY: the CPU supports AVX-512F and AVX-512VL (checked just above).
+            unsafe { x86::run_single_avx512(c, table, s, z0, out) };
+        } else {
+            run_single_in::<x86::S1, F>(c, table, s, z0, out);
+        }
+        return;
+    }
+    run_single_in::<f64, F>(c, table, s, z0, out)
+}
+
+/// The one-case forcings the register types can read.
+#[cfg(target_arch = "x86_64")]
+pub(crate) trait SingleForcing: Forcing<f64> + Forcing<x86::S1> {}
+#[cfg(target_arch = "x86_64")]
+impl<F: Forcing<f64> + Forcing<x86::S1>> SingleForcing for F {}
+#[cfg(not(target_arch = "x86_64"))]
+pub(crate) trait SingleForcing: Forcing<f64> {}
+#[cfg(not(target_arch = "x86_64"))]
+impl<F: Forcing<f64>> SingleForcing for F {}
 
 /// Number of cases the lane kernel integrates side by side.
 pub(crate) const LANES: usize = 8;
@@ -353,13 +511,12 @@ fn run_lanes_in<V: Simd, F: Forcing<V>>(
     out: &mut [Record<'_>; LANES],
 ) {
     let c = c.map(|v| V::load(&v));
-    integrate(
+    integrate_steps(
         table,
         s.samples,
-        s.h,
         z0.map(|v| V::load(&v)),
         #[inline(always)]
-        |z, e| rhs(&c, z, e),
+        |z, e| step(&c, z, e),
         #[inline(always)]
         |k, z, e| {
             if k >= s.first_kept {
@@ -377,7 +534,8 @@ fn run_lanes_in<V: Simd, F: Forcing<V>>(
 pub(crate) enum LanePath {
     /// The widest registers the CPU has.
     Fastest,
-    /// Plain arrays without target features (any CPU); the tests compare it with `Fastest`.
+    /// Plain `f64` and arrays without target features (any CPU); the tests compare it with
+    /// `Fastest`.
     #[cfg_attr(not(test), allow(dead_code))]
     Portable,
 }
@@ -438,6 +596,72 @@ mod x86 {
 
     #[derive(Clone, Copy)]
     pub(crate) struct V4x2(__m256d, __m256d);
+
+    /// One number in an SSE register (both lanes hold it; lane 0 is read).
+    #[derive(Clone, Copy)]
+    #[repr(transparent)]
+    pub(crate) struct S1(__m128d);
+    impl Add for S1 {
+        type Output = Self;
+        #[inline(always)]
+        fn add(self, o: Self) -> Self {
+            S1(unsafe { _mm_add_pd(self.0, o.0) })
+        }
+    }
+    impl Sub for S1 {
+        type Output = Self;
+        #[inline(always)]
+        fn sub(self, o: Self) -> Self {
+            S1(unsafe { _mm_sub_pd(self.0, o.0) })
+        }
+    }
+    impl Mul for S1 {
+        type Output = Self;
+        #[inline(always)]
+        fn mul(self, o: Self) -> Self {
+            S1(unsafe { _mm_mul_pd(self.0, o.0) })
+        }
+    }
+    impl Real for S1 {
+        #[inline(always)]
+        fn splat(v: f64) -> Self {
+            S1(unsafe { _mm_set1_pd(v) })
+        }
+    }
+    impl super::Scalar for S1 {
+        #[inline(always)]
+        fn get(self) -> f64 {
+            unsafe { _mm_cvtsd_f64(self.0) }
+        }
+    }
+    impl Forcing<S1> for super::StaticForcing<f64> {
+        #[inline(always)]
+        fn kt(&self) -> S1 {
+            S1::splat(self.kt)
+        }
+        #[inline(always)]
+        fn drive(&self, _: &Coeffs<S1>) -> S1 {
+            S1::splat(self.drive)
+        }
+        #[inline(always)]
+        fn gain(&self, c: &Coeffs<S1>) -> S1 {
+            c.g
+        }
+    }
+    impl Forcing<S1> for super::DynamicForcing<f64> {
+        #[inline(always)]
+        fn kt(&self) -> S1 {
+            S1::splat(self.kt)
+        }
+        #[inline(always)]
+        fn drive(&self, c: &Coeffs<S1>) -> S1 {
+            c.d0
+        }
+        #[inline(always)]
+        fn gain(&self, _: &Coeffs<S1>) -> S1 {
+            S1::splat(self.gain)
+        }
+    }
 
     // SAFETY (every `unsafe` block in this module): the intrinsics need AVX-512F (V8) or AVX
     // (V4x2); these operations are inlined into `run_avx512` and `run_avx2` respectively, which
@@ -519,6 +743,17 @@ mod x86 {
         run_lanes_in::<V8, F>(c, table, s, z0, out)
     }
 
+    #[target_feature(enable = "avx512f,avx512vl")]
+    pub(super) fn run_single_avx512<F: Forcing<S1>>(
+        c: &Coeffs<f64>,
+        table: &[F],
+        s: Schedule,
+        z0: [f64; REDUCED],
+        out: &mut Record<'_>,
+    ) {
+        super::run_single_in::<S1, F>(c, table, s, z0, out)
+    }
+
     #[target_feature(enable = "avx2")]
     pub(super) fn run_avx2<F: Forcing<V4x2>>(
         c: &Coeffs<Lanes<LANES>>,
@@ -532,6 +767,14 @@ mod x86 {
 }
 
 /// The subsystem state of a twelve-state production state.
-pub(crate) fn reduce(z: &super::model::State) -> [f64; REDUCED] {
-    [z[2], z[3], z[4], z[8], z[9], z[10]]
+pub(crate) fn reduce(z: &super::model::State, h: f64) -> [f64; REDUCED] {
+    let w = |v: f64| Coeffs::scaled_velocity(h, v);
+    [
+        z[2],
+        z[3],
+        z[4] - z[2] + z[3],
+        w(z[8]),
+        w(z[9]),
+        w(z[10] - z[8] + z[9]),
+    ]
 }

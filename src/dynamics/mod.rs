@@ -27,8 +27,9 @@ pub use modes::{MIN_SAMPLES_PER_PERIOD, Mode, ModeKind, check_sampling, natural_
 use crate::params::{FrictionLoad, ModelOptions, OperatingParams, PairParams, SimulationParams};
 use crate::stiffness::MeshStiffness;
 use kernel::{Coeffs, DynamicForcing, LanePath, Lanes, REDUCED, Schedule, StaticForcing};
-use model::{Lumped, TableStats, require, tabulate};
+use model::{Kinematics, Lumped, TableStats, require, tabulate};
 use serde::Serialize;
+use std::sync::Arc;
 
 /// Why a simulation cannot be run. Messages name the YAML field and the violated bound.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -180,20 +181,26 @@ pub fn simulate(
     opts: &ModelOptions,
     stiffness: &MeshStiffness,
 ) -> Result<Response, DynamicsError> {
-    let p = Prepared::new(&Case {
+    let case = Case {
         pair,
         op,
         sim,
         opts,
         stiffness,
-    })?;
+    };
+    simulate_case(&case, LanePath::Fastest)
+}
+
+/// [`simulate`] of `case` with the kernel path `path`.
+fn simulate_case(case: &Case<'_>, path: LanePath) -> Result<Response, DynamicsError> {
+    let p = Prepared::new(case, None)?;
     let kept = p.schedule.samples - p.schedule.first_kept;
     let (mut y1, mut mesh_force) = (Vec::with_capacity(kept), Vec::with_capacity(kept));
     let mut out = kernel::Record::new(&mut y1, &mut mesh_force);
     let c = &p.coeffs;
     match &p.forcing {
-        Forcings::Static(t) => kernel::run_single(c, t, p.schedule, p.z0, &mut out),
-        Forcings::Dynamic(t) => kernel::run_single(c, t, p.schedule, p.z0, &mut out),
+        Forcings::Static(t) => kernel::run_single(c, t, p.schedule, p.z0, &mut out, path),
+        Forcings::Dynamic(t) => kernel::run_single(c, t, p.schedule, p.z0, &mut out, path),
     }
     let extremes = Extremes::of(&out);
     p.finish(y1, mesh_force, extremes)
@@ -217,7 +224,23 @@ pub const LANES: usize = kernel::LANES;
 /// its own excitation table and parameters. Result `i` is bit-identical to
 /// `simulate(cases[i]…)`, errors included.
 pub fn simulate_batch(cases: &[Case<'_>]) -> Vec<Result<Response, DynamicsError>> {
-    let prepared: Vec<Result<Prepared, DynamicsError>> = cases.iter().map(Prepared::new).collect();
+    // cases of the same mesh, step count and phase share the contact kinematics
+    let mut shared: Vec<Arc<Kinematics>> = Vec::new();
+    let prepared: Vec<Result<Prepared, DynamicsError>> = cases
+        .iter()
+        .map(|case| {
+            let kin = Prepared::kinematics_key(case).and_then(|(n, phase)| {
+                let mesh = &case.stiffness.mesh;
+                if let Some(k) = shared.iter().find(|k| k.is_for(mesh, n, phase)) {
+                    return Some(k.clone());
+                }
+                let k = Arc::new(Kinematics::new(mesh, n, phase)?);
+                shared.push(k.clone());
+                Some(k)
+            });
+            Prepared::new(case, kin.as_ref())
+        })
+        .collect();
     let mut results: Vec<Option<Result<Response, DynamicsError>>> =
         prepared.iter().map(|_| None).collect();
     // groups of cases that can share lanes, in first-seen order
@@ -315,8 +338,7 @@ fn run_lanes(lanes: &[&Prepared; LANES], path: LanePath) -> Vec<(Vec<f64>, Vec<f
             let table: Vec<DynamicForcing<Lanes<LANES>>> = (0..len)
                 .map(|j| DynamicForcing {
                     kt: Lanes::gather(&t, |t| t[j].kt),
-                    m1: Lanes::gather(&t, |t| t[j].m1),
-                    m2: Lanes::gather(&t, |t| t[j].m2),
+                    gain: Lanes::gather(&t, |t| t[j].gain),
                 })
                 .collect();
             kernel::run_lanes(&c, &table, s, &z0, &mut out, path);
@@ -350,8 +372,8 @@ struct Prepared {
 
 impl Prepared {
     /// Validates the inputs (in the order of the checks' documentation in [`simulate`]) and
-    /// tabulates the excitation.
-    fn new(case: &Case<'_>) -> Result<Self, DynamicsError> {
+    /// tabulates the excitation, with `kinematics` when they belong to this case's mesh.
+    fn new(case: &Case<'_>, kinematics: Option<&Arc<Kinematics>>) -> Result<Self, DynamicsError> {
         let Case {
             pair,
             op,
@@ -364,20 +386,20 @@ impl Prepared {
         check_sample_rate(sim)?;
         check_revolutions(sim)?;
         let n = samples_per_revolution(sim, op)?;
-        let coeffs = Coeffs::of(&model);
+        let h = 1.0 / sim.sample_rate;
+        let coeffs = Coeffs::of(&model, h);
         let (mu, phase) = (model.mu, sim.phase_offset);
+        let kin = kinematics.map(|k| &**k);
         let (forcing, stats) = match opts.friction_load {
             FrictionLoad::Static => {
-                let mut t = Vec::with_capacity(2 * n);
-                let stats = tabulate(stiffness, mu, n, phase, |_, e| {
-                    t.push(StaticForcing::new(&coeffs, &model, e))
+                let (t, stats) = tabulate(stiffness, mu, n, phase, kin, |e| {
+                    StaticForcing::new(&model, h, e)
                 })?;
                 (Forcings::Static(t), stats)
             }
             FrictionLoad::Dynamic => {
-                let mut t = Vec::with_capacity(2 * n);
-                let stats = tabulate(stiffness, mu, n, phase, |_, e| {
-                    t.push(DynamicForcing::new(e))
+                let (t, stats) = tabulate(stiffness, mu, n, phase, kin, |e| {
+                    DynamicForcing::new(&coeffs, &model, h, e)
                 })?;
                 (Forcings::Dynamic(t), stats)
             }
@@ -385,14 +407,17 @@ impl Prepared {
         modes::check_sampling_lumped(&model, sim.sample_rate, stats.kt_max)?;
         let samples = sim.revolutions as usize * n;
         let first_kept = (sim.revolutions - sim.kept_revolutions) as usize * n;
-        let z0 = kernel::reduce(&model.initial_state(opts.initial_conditions, &stats.first));
+        let z0 = kernel::reduce(
+            &model.initial_state(opts.initial_conditions, &stats.first),
+            h,
+        );
         Ok(Self {
             coeffs,
             load: opts.friction_load,
             schedule: Schedule {
                 samples,
                 first_kept,
-                h: 1.0 / sim.sample_rate,
+                h,
             },
             samples_per_revolution: n,
             sample_rate: sim.sample_rate,
@@ -400,6 +425,14 @@ impl Prepared {
             stats,
             z0,
         })
+    }
+
+    /// N and the phase offset of a case whose sample rate is valid (the kinematics' key
+    /// besides the mesh); None when the checks of [`Prepared::new`] will refuse it.
+    fn kinematics_key(case: &Case<'_>) -> Option<(usize, f64)> {
+        check_sample_rate(case.sim).ok()?;
+        let n = samples_per_revolution(case.sim, case.op).ok()?;
+        Some((n, case.sim.phase_offset))
     }
 
     /// Cases with equal keys can share SIMD lanes (same schedule and table length, same kind

@@ -5,7 +5,7 @@ use super::DynamicsError;
 use super::friction::{
     ContactArms, FrictionLoads, friction, friction_with_arms, static_normal_load,
 };
-use crate::geometry::MeshGeometry;
+use crate::geometry::{Contacts, MeshGeometry};
 #[cfg(test)]
 use crate::params::FrictionLoad;
 use crate::params::{InitialConditions, OperatingParams, PairParams};
@@ -290,54 +290,129 @@ pub(crate) struct TableStats {
     pub kt_mean: f64,
 }
 
-/// Tabulates the excitation at the 2N half-step angles φ_j in order, handing each entry to
-/// `put(j, e)` (by the periodic construction when 2N is a multiple of the number of pinion
-/// teeth, else directly), and checks that every K_T is positive and finite.
-pub(crate) fn tabulate(
+/// The contact kinematics of the first mesh period, P = 2N/Z half steps (positions, sliding
+/// signs, literal moment arms; docs/model.md §1.4, §4.3): they depend on the geometry, N and the
+/// phase offset only, so cases that share those share them.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Kinematics {
+    mesh: MeshGeometry,
+    samples_per_revolution: usize,
+    phase_bits: u64,
+    points: Vec<(Contacts, [ContactArms; 2])>,
+}
+
+impl Kinematics {
+    /// The kinematics of the first mesh period of `mesh` at N samples per revolution; None
+    /// when 2N is not a multiple of the number of pinion teeth (no periodic construction).
+    pub fn new(
+        mesh: &MeshGeometry,
+        samples_per_revolution: usize,
+        phase_offset: f64,
+    ) -> Option<Self> {
+        let teeth = mesh.pinion.teeth as usize;
+        if teeth == 0 || !(2 * samples_per_revolution).is_multiple_of(teeth) {
+            return None;
+        }
+        let period = 2 * samples_per_revolution / teeth;
+        let points = (0..period)
+            .map(|r| {
+                let c = mesh.contacts(half_step_angle(r, samples_per_revolution, phase_offset));
+                let arms = ContactArms::of(mesh, c.as_slice().iter().map(|&(_, s)| s));
+                (c, arms)
+            })
+            .collect();
+        Some(Self {
+            mesh: mesh.clone(),
+            samples_per_revolution,
+            phase_bits: phase_offset.to_bits(),
+            points,
+        })
+    }
+
+    /// True when these are the kinematics of (`mesh`, N, phase offset).
+    pub fn is_for(
+        &self,
+        mesh: &MeshGeometry,
+        samples_per_revolution: usize,
+        phase_offset: f64,
+    ) -> bool {
+        self.samples_per_revolution == samples_per_revolution
+            && self.phase_bits == phase_offset.to_bits()
+            && self.mesh == *mesh
+    }
+}
+
+/// Tabulates the excitation at the 2N half-step angles φ_j, each entry turned into the
+/// kernel's forcing by `make` (by the periodic construction when 2N is a multiple of the number
+/// of pinion teeth, with the kinematics `kinematics` when they are given and belong to this
+/// mesh, else directly), and checks that every K_T is positive and finite.
+pub(crate) fn tabulate<F: Copy>(
     stiffness: &MeshStiffness,
     mu: f64,
     samples_per_revolution: usize,
     phase_offset: f64,
-    mut put: impl FnMut(usize, &Excitation),
-) -> Result<TableStats, DynamicsError> {
+    kinematics: Option<&Kinematics>,
+    mut make: impl FnMut(&Excitation) -> F,
+) -> Result<(Vec<F>, TableStats), DynamicsError> {
+    let n = samples_per_revolution;
     let mut stats = TableStats {
-        len: 2 * samples_per_revolution,
+        len: 2 * n,
         first: Excitation::default(),
         kt_max: 0.0,
         kt_mean: 0.0,
     };
-    let (mut sum, mut bad, mut j) = (0.0, None, 0usize);
-    let mut sink = |e: Excitation| {
-        if j == 0 {
-            stats.first = e;
-        }
+    let mut first = Excitation::default();
+    // K_T statistics in the order of j: the first entry that is not positive and finite, the
+    // largest, and the sum over the sample instants (even j)
+    let (mut sum, mut bad) = (0.0, None);
+    let mut see = |j: usize, e: &Excitation| {
         if bad.is_none() && !(e.kt > 0.0 && e.kt.is_finite()) {
             bad = Some((j, e.kt));
         }
         stats.kt_max = stats.kt_max.max(e.kt);
-        if j % 2 == 0 {
+        if j.is_multiple_of(2) {
             sum += e.kt;
         }
-        put(j, &e);
-        j += 1;
     };
-    if (2 * samples_per_revolution).is_multiple_of(stiffness.pairs.len()) {
-        ExcitationTable::periodic_into(
-            stiffness,
-            mu,
-            samples_per_revolution,
-            phase_offset,
-            &mut sink,
-        )
-    } else {
-        ExcitationTable::direct_into(
-            stiffness,
-            mu,
-            samples_per_revolution,
-            phase_offset,
-            &mut sink,
-        )
+    let mut table = Vec::with_capacity(2 * n);
+    let own;
+    let kinematics = match kinematics {
+        Some(k) if k.is_for(&stiffness.mesh, n, phase_offset) => Some(k),
+        _ => {
+            own = Kinematics::new(&stiffness.mesh, n, phase_offset);
+            own.as_ref()
+        }
+    };
+    match kinematics.filter(|k| k.mesh.pinion.teeth as usize == stiffness.pairs.len()) {
+        Some(kin) => {
+            // each distinct mesh-period block is turned into forcings once, then copied
+            let (blocks, block_of_shift) = ExcitationTable::periodic_blocks(stiffness, mu, kin);
+            let made: Vec<Vec<F>> = blocks
+                .iter()
+                .map(|b| b.iter().map(&mut make).collect())
+                .collect();
+            let period = kin.points.len();
+            for (shift, &b) in block_of_shift.iter().enumerate() {
+                table.extend_from_slice(&made[b]);
+                for (r, e) in blocks[b].iter().enumerate() {
+                    see(shift * period + r, e);
+                }
+            }
+            first = blocks[block_of_shift[0]][0];
+        }
+        None => {
+            let mut j = 0usize;
+            ExcitationTable::direct_into(stiffness, mu, n, phase_offset, &mut |e| {
+                if j == 0 {
+                    first = e;
+                }
+                see(j, &e);
+                table.push(make(&e));
+                j += 1;
+            });
+        }
     }
+    stats.first = first;
     if let Some((j, kt)) = bad {
         return Err(DynamicsError::Stiffness(format!(
             "K_T = {} N/m at pinion angle {:.4}° is not positive and finite",
@@ -346,7 +421,7 @@ pub(crate) fn tabulate(
         )));
     }
     stats.kt_mean = sum / samples_per_revolution as f64;
-    Ok(stats)
+    Ok((table, stats))
 }
 
 impl ExcitationTable {
@@ -358,13 +433,13 @@ impl ExcitationTable {
         samples_per_revolution: usize,
         phase_offset: f64,
     ) -> Result<Self, DynamicsError> {
-        let mut half_steps = Vec::with_capacity(2 * samples_per_revolution);
-        tabulate(
+        let (half_steps, _) = tabulate(
             stiffness,
             mu,
             samples_per_revolution,
             phase_offset,
-            |_, e| half_steps.push(*e),
+            None,
+            |e| *e,
         )?;
         Ok(Self { half_steps })
     }
@@ -415,35 +490,27 @@ impl ExcitationTable {
         samples_per_revolution: usize,
         phase_offset: f64,
     ) -> Self {
-        let mut half_steps = Vec::new();
-        Self::periodic_into(
-            stiffness,
-            mu,
-            samples_per_revolution,
-            phase_offset,
-            &mut |e| half_steps.push(e),
-        );
-        Self { half_steps }
+        let kin = Kinematics::new(&stiffness.mesh, samples_per_revolution, phase_offset)
+            .expect("2N is a multiple of the number of teeth");
+        let (blocks, block_of_shift) = Self::periodic_blocks(stiffness, mu, &kin);
+        Self {
+            half_steps: block_of_shift
+                .iter()
+                .flat_map(|&b| blocks[b].iter().copied())
+                .collect(),
+        }
     }
 
-    /// [`ExcitationTable::periodic`], entries handed to `put` in order.
-    fn periodic_into(
+    /// The excitation of each mesh period m = 0 … Z−1 of the revolution ([`Self::periodic`]):
+    /// the distinct blocks of P entries, and the block of each period.
+    fn periodic_blocks(
         stiffness: &MeshStiffness,
         mu: f64,
-        samples_per_revolution: usize,
-        phase_offset: f64,
-        put: &mut impl FnMut(Excitation),
-    ) {
-        let mesh = &stiffness.mesh;
+        kin: &Kinematics,
+    ) -> (Vec<Vec<Excitation>>, Vec<usize>) {
+        let kinematics = &kin.points;
         let teeth = stiffness.pairs.len();
-        let period = 2 * samples_per_revolution / teeth;
-        let kinematics: Vec<_> = (0..period)
-            .map(|r| {
-                let c = mesh.contacts(half_step_angle(r, samples_per_revolution, phase_offset));
-                let arms = ContactArms::of(mesh, c.as_slice().iter().map(|&(_, s)| s));
-                (c, arms)
-            })
-            .collect();
+        let period = kinematics.len();
         // Teeth in the same crack state share one table: interpolate each distinct table once
         // per (mesh-period position, slot) instead of once per tooth.
         let mut distinct: Vec<&Arc<PairStiffnessTable>> = Vec::new();
@@ -482,14 +549,16 @@ impl ExcitationTable {
             .collect();
         engaged.sort_unstable();
         engaged.dedup();
-        let mut blocks: Vec<(Vec<usize>, Vec<Excitation>)> = Vec::new();
+        let mut signatures: Vec<Vec<usize>> = Vec::new();
+        let mut blocks: Vec<Vec<Excitation>> = Vec::new();
+        let mut block_of_shift = Vec::with_capacity(teeth);
         for shift in 0..teeth {
             let signature: Vec<usize> = engaged
                 .iter()
                 .map(|&t| table_of_tooth[(t + shift) % teeth])
                 .collect();
-            if let Some((_, block)) = blocks.iter().find(|(sig, _)| *sig == signature) {
-                block.iter().for_each(|&e| put(e));
+            if let Some(b) = signatures.iter().position(|sig| *sig == signature) {
+                block_of_shift.push(b);
                 continue;
             }
             let mut block = Vec::with_capacity(period);
@@ -506,12 +575,13 @@ impl ExcitationTable {
                     *p = PairContact { tooth, s, k };
                 }
                 let pairs = &pairs[..c.len()];
-                let e = excitation(pairs, friction_with_arms(mu, 1.0, pairs, arms));
-                put(e);
-                block.push(e);
+                block.push(excitation(pairs, friction_with_arms(mu, 1.0, pairs, arms)));
             }
-            blocks.push((signature, block));
+            block_of_shift.push(blocks.len());
+            signatures.push(signature);
+            blocks.push(block);
         }
+        (blocks, block_of_shift)
     }
 
     /// Largest K_T over the revolution.

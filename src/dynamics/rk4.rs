@@ -19,14 +19,18 @@ impl Real for f64 {
 }
 
 /// Stage instants of one RK4 step, in half steps after the step's start: t, t + Δt/2, t + Δt.
+#[cfg(test)]
 pub(crate) const STAGE_START: usize = 0;
+#[cfg(test)]
 pub(crate) const STAGE_MID: usize = 1;
+#[cfg(test)]
 pub(crate) const STAGE_END: usize = 2;
 
 /// One classical RK4 step of ż = f(stage, z) with step h (docs/model.md §4.7). `stage` tells `f` at which
 /// instant it is evaluated (in half steps from the start of the step: 0, 1, 1, 2), so a
 /// time-dependent excitation can be looked up instead of recomputed. Generic over the number
 /// type so that a batch of cases in SIMD lanes performs the scalar operations lane by lane.
+#[cfg(test)]
 #[inline(always)]
 pub(crate) fn rk4_step<T: Real, const D: usize>(
     z: &[T; D],
@@ -48,6 +52,7 @@ pub(crate) fn rk4_step<T: Real, const D: usize>(
 }
 
 /// z + c k, component by component.
+#[cfg(test)]
 #[inline(always)]
 fn shifted<T: Real, const D: usize>(z: &[T; D], k: &[T; D], c: T) -> [T; D] {
     let mut out = *z;
@@ -69,16 +74,17 @@ pub(crate) fn amplification(re: f64, im: f64) -> f64 {
     a.hypot(b)
 }
 
-/// Integrates `samples` samples (`samples − 1` RK4 steps of `h`) over the periodic excitation
-/// `table` (entry j at half step j of a revolution, docs/model.md §4.7) from `z0` at sample 0;
-/// calls `record(k, z_k, table entry of sample k)` at every sample k.
+/// Integrates `samples` samples (`samples − 1` steps) over the periodic excitation `table`
+/// (entry j at half step j of a revolution, docs/model.md §4.7) from `z0` at sample 0:
+/// `step(z, [start, middle, end])` advances one step with the table entries of the step's
+/// start, middle and end; `record(k, z_k, table entry of sample k)` is called at every
+/// sample k.
 #[inline(always)]
-pub(crate) fn integrate<T: Real, E, const D: usize>(
+pub(crate) fn integrate_steps<T: Copy, E, const D: usize>(
     table: &[E],
     samples: usize,
-    h: f64,
     z0: [T; D],
-    rhs: impl Fn(&[T; D], &E) -> [T; D],
+    step: impl Fn(&[T; D], [&E; 3]) -> [T; D],
     mut record: impl FnMut(usize, &[T; D], &E),
 ) {
     let len = table.len();
@@ -90,24 +96,31 @@ pub(crate) fn integrate<T: Real, E, const D: usize>(
         if k + 1 == samples {
             break;
         }
-        let e1 = &table[j + 1];
         let j2 = if j + 2 == len { 0 } else { j + 2 };
-        let e2 = &table[j2];
-        z = rk4_step(
-            &z,
-            h,
-            #[inline(always)]
-            |stage, y| {
-                let e = match stage {
-                    0 => e0,
-                    1 => e1,
-                    _ => e2,
-                };
-                rhs(y, e)
-            },
-        );
+        z = step(&z, [e0, &table[j + 1], &table[j2]]);
         j = j2;
     }
+}
+
+/// [`integrate_steps`] with the classical RK4 step [`rk4_step`] of ż = rhs(z, excitation) and
+/// step `h`.
+#[cfg(test)]
+pub(crate) fn integrate<T: Real, E, const D: usize>(
+    table: &[E],
+    samples: usize,
+    h: f64,
+    z0: [T; D],
+    rhs: impl Fn(&[T; D], &E) -> [T; D],
+    record: impl FnMut(usize, &[T; D], &E),
+) {
+    let step = |z: &[T; D], e: [&E; 3]| {
+        rk4_step(z, h, |stage, y| match stage {
+            STAGE_START => rhs(y, e[0]),
+            STAGE_MID => rhs(y, e[1]),
+            _ => rhs(y, e[2]),
+        })
+    };
+    integrate_steps(table, samples, z0, step, record)
 }
 
 #[cfg(test)]

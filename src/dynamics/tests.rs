@@ -287,7 +287,7 @@ fn excitation_is_evaluated_at_the_nominal_angle_with_friction_per_unit_load() {
         assert!((2.0 * d.f1 - fr.f1).abs() < 1e-15 && (2.0 * d.m1 - fr.m1).abs() < 1e-17);
     }
     // the streamed statistics are those of the collected table
-    let stats = super::model::tabulate(&stiffness, 0.06, n, offset, |_, _| {}).unwrap();
+    let (_, stats) = super::model::tabulate(&stiffness, 0.06, n, offset, None, |e| *e).unwrap();
     assert_eq!(stats.len, 2 * n);
     assert_eq!(stats.first, table.half_steps[0]);
     assert_eq!(stats.kt_max, table.max_kt());
@@ -383,8 +383,27 @@ fn the_subsystem_kernel_records_the_numbers_of_the_twelve_state_model() {
             let opts = options(load, ic);
             let r = simulate(&paper_pair(), &op, &sim, &opts, &stiffness).unwrap();
             let (y1, fm) = twelve_state_record(&op, &sim, &opts, &stiffness);
-            assert!(r.y1 == y1, "{load:?} {ic:?}: y1 differs");
-            assert!(r.mesh_force == fm, "{load:?} {ic:?}: F_m differs");
+            // the same RK4 in other coordinates and another order of operations: the records
+            // agree to rounding (the relative gap is ≈ 3e-15; a model difference would show
+            // at the size of the friction terms, ≥ 1e-4)
+            let gap = |a: &[f64], b: &[f64]| {
+                assert_eq!(a.len(), b.len());
+                let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                a.iter()
+                    .zip(b)
+                    .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+                    / scale
+            };
+            let (gy, gf) = (gap(&r.y1, &y1), gap(&r.mesh_force, &fm));
+            eprintln!("{load:?} {ic:?}: relative gap y1 {gy:e}, F_m {gf:e}");
+            assert!(
+                gy < 1e-13,
+                "{load:?} {ic:?}: y1 differs by {gy:e} of its range"
+            );
+            assert!(
+                gf < 1e-13,
+                "{load:?} {ic:?}: F_m differs by {gf:e} of its range"
+            );
         }
     }
 }
@@ -501,13 +520,25 @@ fn the_portable_lane_kernel_equals_the_dispatched_one() {
     for group in [[0, 1, 3, 6, 7, 10], [2, 5, 8, 2, 5, 8]] {
         let p: Vec<Prepared> = group
             .iter()
-            .map(|&i| Prepared::new(&cases[i]).unwrap())
+            .map(|&i| Prepared::new(&cases[i], None).unwrap())
             .collect();
         let lanes: [&Prepared; LANES] = std::array::from_fn(|l| &p[l.min(p.len() - 1)]);
         let fastest = run_lanes(&lanes, LanePath::Fastest);
         assert!(
             fastest == run_lanes(&lanes, LanePath::Portable),
             "{group:?}"
+        );
+    }
+}
+
+#[test]
+fn the_portable_single_kernel_equals_the_dispatched_one() {
+    let inputs = batch_inputs();
+    for (i, case) in inputs.cases().iter().enumerate() {
+        let fastest = super::simulate_case(case, LanePath::Fastest);
+        assert!(
+            fastest == super::simulate_case(case, LanePath::Portable),
+            "case {i}"
         );
     }
 }
