@@ -186,6 +186,15 @@ impl<'a> HealthySignal<'a> {
         })
     }
 
+    /// `x_healthy` with the σ of its noise already computed by [`noise_sigma`] (so that
+    /// re-draws under other seeds need not recompute it).
+    pub fn with_sigma(x_healthy: &'a [f64], sigma: f64) -> Self {
+        Self {
+            x: x_healthy,
+            sigma,
+        }
+    }
+
     /// The clean healthy signal.
     pub fn signal(&self) -> &'a [f64] {
         self.x

@@ -14,37 +14,55 @@ use crate::experiment::Experiment;
 use crate::signal::indicators::{self, Indicators};
 use crate::signal::noise;
 use rayon::prelude::*;
-use std::sync::OnceLock;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// The number of noise seeds of the band (one for every claim, never tuned per claim).
 pub const SEEDS: u64 = 10;
 
-/// `[seed][case]`: the indicators of every case under each seed (None where undefined).
-type Draws = Vec<Vec<Option<Indicators>>>;
+/// `[case]`: the indicators of every case of a sweep under one seed (None where undefined).
+pub type SeedDraw = Vec<Option<Indicators>>;
 
-/// The re-drawn indicators of each sweep and signal, computed on first use.
+/// One draw of the band: computed on first use (the inner None when the noise cannot be drawn).
+type Cell = Arc<OnceLock<Option<Arc<SeedDraw>>>>;
+
+/// The re-drawn indicators of each sweep, signal and seed, computed on first use and shared by
+/// every claim and output that asks for them (`noise_sensitivity` draws the same seeds).
 pub struct NoiseBand {
-    /// `[sweep][original, residual]`; the inner None when the noise cannot be drawn.
-    draws: Vec<[OnceLock<Option<Draws>>; 2]>,
+    /// `(sweep, signal slot, seed offset k)` → its draw.
+    cells: Mutex<HashMap<(usize, usize, u64), Cell>>,
+    /// `[sweep]`: σ of the noise on each case's reference signal at the case's own SNR, the
+    /// same under every seed and for both signals.
+    sigmas: Vec<OnceLock<Option<Vec<f64>>>>,
+}
+
+/// The band's slot of a signal kind.
+fn slot(signal: SignalKind) -> usize {
+    match signal {
+        SignalKind::Original => 0,
+        SignalKind::Residual => 1,
+    }
 }
 
 impl NoiseBand {
     /// An empty band for `sweeps` sweeps.
     pub fn new(sweeps: usize) -> Self {
         Self {
-            draws: (0..sweeps).map(|_| Default::default()).collect(),
+            cells: Mutex::new(HashMap::new()),
+            sigmas: (0..sweeps).map(|_| OnceLock::new()).collect(),
         }
     }
 
     /// The metric of a case as quantity `q` (against the case's healthy reference under the
     /// same seed: case 0, or in a parameter grid the healthy case at its operating point)
-    /// under each seed; None for a metric that is not an indicator or a sweep without signals.
-    /// `kept(c)` gives the full signals of case `c` of the sweep, where they were kept.
+    /// under each of the [`SEEDS`] seeds; None for a metric that is not an indicator or a sweep
+    /// without signals. `kept(c)` gives the full signals of case `c` of the sweep, where they
+    /// were kept.
     #[allow(clippy::too_many_arguments)]
     pub fn values<'a>(
         &self,
         exp: &Experiment,
-        kept: &dyn Fn(usize) -> Option<&'a SignalCase>,
+        kept: &(dyn Fn(usize) -> Option<&'a SignalCase> + Sync),
         sweep: usize,
         case: usize,
         signal: SignalKind,
@@ -54,16 +72,7 @@ impl NoiseBand {
         let Metric::Indicator(ind) = metric else {
             return None;
         };
-        let slot = match signal {
-            SignalKind::Original => 0,
-            SignalKind::Residual => 1,
-        };
-        let draws = self
-            .draws
-            .get(sweep)?
-            .get(slot)?
-            .get_or_init(|| draw(exp, kept, sweep, signal))
-            .as_ref()?;
+        let draws = self.draws(exp, kept, sweep, signal, SEEDS)?;
         let reference = exp.sweeps.get(sweep)?.cases.get(case)?.reference;
         draws
             .iter()
@@ -77,71 +86,115 @@ impl NoiseBand {
             })
             .collect()
     }
+
+    /// The draws of seeds 0 … `seeds` − 1 of a sweep and signal (drawn side by side where not
+    /// drawn before); None when the sweep has no kept signals or the noise cannot be drawn.
+    pub fn draws<'a>(
+        &self,
+        exp: &Experiment,
+        kept: &(dyn Fn(usize) -> Option<&'a SignalCase> + Sync),
+        sweep: usize,
+        signal: SignalKind,
+        seeds: u64,
+    ) -> Option<Vec<Arc<SeedDraw>>> {
+        let sigmas = self
+            .sigmas
+            .get(sweep)?
+            .get_or_init(|| reference_sigmas(exp, kept, sweep))
+            .as_ref()?;
+        let cells: Vec<Cell> = {
+            let mut map = self.cells.lock().ok()?;
+            (0..seeds)
+                .map(|k| map.entry((sweep, slot(signal), k)).or_default().clone())
+                .collect()
+        };
+        cells
+            .par_iter()
+            .enumerate()
+            .map(|(k, cell)| {
+                cell.get_or_init(|| draw(exp, kept, sweep, signal, sigmas, k as u64).map(Arc::new))
+                    .clone()
+            })
+            .collect()
+    }
 }
 
-/// The indicators of every case of a sweep under each seed (a healthy reference against its own
-/// RMS, the others against the noisy signal of their reference under the same seed, as in the
-/// analysis). Seed k adds k to each case's own seed; each case draws at its own SNR.
+/// `snr_db: .inf` means no noise, as in the analysis.
+fn band_snr(exp: &Experiment, sweep: usize, c: usize) -> f64 {
+    match exp.simulation_of(sweep, c).snr_db {
+        f64::INFINITY => f64::MAX,
+        snr => snr,
+    }
+}
+
+/// σ of the noise on each case's reference clean signal at the case's own SNR; None when a
+/// case has no kept signals or the noise cannot be drawn.
+fn reference_sigmas<'a>(
+    exp: &Experiment,
+    kept: &dyn Fn(usize) -> Option<&'a SignalCase>,
+    sweep: usize,
+) -> Option<Vec<f64>> {
+    let sw = exp.sweeps.get(sweep)?;
+    (0..sw.cases.len())
+        .map(|c| {
+            let reference = kept(sw.cases[c].reference)?;
+            noise::noise_sigma(&reference.clean, band_snr(exp, sweep, c)).ok()
+        })
+        .collect()
+}
+
+/// The indicators of every case of a sweep under seed offset `k` (a healthy reference against
+/// its own RMS, the others against the noisy signal of their reference under the same seed, as
+/// in the analysis). Seed k adds k to each case's own seed; each case draws at its own SNR.
 fn draw<'a>(
     exp: &Experiment,
     kept: &dyn Fn(usize) -> Option<&'a SignalCase>,
     sweep: usize,
     signal: SignalKind,
-) -> Option<Draws> {
+    sigmas: &[f64],
+    k: u64,
+) -> Option<SeedDraw> {
     // the claim kept the sweep's signals (its needs); a case without them gives no band
     let sw = exp.sweeps.get(sweep)?;
     let cases: Vec<_> = (0..sw.cases.len()).map(kept).collect::<Option<_>>()?;
     let reference = |c: usize| sw.cases[c].reference;
-    // `snr_db: .inf` means no noise, as in the analysis
-    let snr = |c: usize| match exp.simulation_of(sweep, c).snr_db {
-        f64::INFINITY => f64::MAX,
-        snr => snr,
-    };
     let which = match signal {
         SignalKind::Original => noise::NoisySignal::Original,
         SignalKind::Residual => noise::NoisySignal::Residual,
     };
-    // each case's reference clean signal with the σ of its noise at the case's own SNR, the
-    // same under every seed
-    let healthy: Vec<noise::HealthySignal<'_>> = (0..cases.len())
-        .map(|c| noise::HealthySignal::new(&cases.get(reference(c))?.clean, snr(c)).ok())
-        .collect::<Option<_>>()?;
-    (0..SEEDS)
-        .into_par_iter()
-        .map(|k| {
-            // one noisy signal of case `c` under this seed into `x`, against its reference's
-            // clean signal (as the analysis draws it)
-            let draw_into = |c: usize, x: &mut Vec<f64>| -> Option<()> {
-                let sc: &SignalCase = cases.get(c)?;
-                let seed = exp.simulation_of(sweep, c).seed.wrapping_add(k);
-                let key = noise_case_key(sweep, c);
-                noise::noisy_signal_into(&sc.clean, healthy.get(c)?, snr(c), seed, key, which, x)
-                    .ok()
-            };
-            // as `case_indicators`: a reference against its own RMS, the others against their
-            // reference's noisy signal of this seed, whose moments are computed once
-            let mut x = Vec::new();
-            let mut references: Vec<Option<indicators::Reference>> =
-                (0..cases.len()).map(|_| None).collect();
-            for c in 0..cases.len() {
-                let r = reference(c);
-                if references.get(r)?.is_none() {
-                    draw_into(r, &mut x)?;
-                    references[r] = Some(indicators::Reference::new(&x));
-                }
-            }
-            let mut out = Vec::with_capacity(cases.len());
-            for c in 0..cases.len() {
-                let r = reference(c);
-                let healthy = references.get(r)?.as_ref()?;
-                if c != r {
-                    draw_into(c, &mut x)?;
-                }
-                out.push(case_indicators(&x, healthy, c == r));
-            }
-            Some(out)
-        })
-        .collect()
+    // one noisy signal of case `c` under this seed into `x`, against its reference's clean
+    // signal with the σ of its noise (as the analysis draws it)
+    let draw_into = |c: usize, x: &mut Vec<f64>| -> Option<()> {
+        let sc: &SignalCase = cases.get(c)?;
+        let healthy =
+            noise::HealthySignal::with_sigma(&cases.get(reference(c))?.clean, *sigmas.get(c)?);
+        let seed = exp.simulation_of(sweep, c).seed.wrapping_add(k);
+        let key = noise_case_key(sweep, c);
+        let snr = band_snr(exp, sweep, c);
+        noise::noisy_signal_into(&sc.clean, &healthy, snr, seed, key, which, x).ok()
+    };
+    // as `case_indicators`: a reference against its own RMS, the others against their
+    // reference's noisy signal of this seed, whose moments are computed once
+    let mut x = Vec::new();
+    let mut references: Vec<Option<indicators::Reference>> =
+        (0..cases.len()).map(|_| None).collect();
+    for c in 0..cases.len() {
+        let r = reference(c);
+        if references.get(r)?.is_none() {
+            draw_into(r, &mut x)?;
+            references[r] = Some(indicators::Reference::new(&x));
+        }
+    }
+    let mut out = Vec::with_capacity(cases.len());
+    for c in 0..cases.len() {
+        let r = reference(c);
+        let healthy = references.get(r)?.as_ref()?;
+        if c != r {
+            draw_into(c, &mut x)?;
+        }
+        out.push(case_indicators(&x, healthy, c == r));
+    }
+    Some(out)
 }
 
 /// The noise rule (docs/model.md §5.4), one for every claim: the standard deviation over the

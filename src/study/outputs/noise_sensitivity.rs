@@ -10,6 +10,7 @@ use crate::signal::noise;
 use crate::study::error::StudyError;
 use crate::study::data::{StudyData, case_indicators, noise_case_key};
 use crate::study::metric::{self, Quantity, SignalKind};
+use crate::study::noise_band::SeedDraw;
 use crate::study::needs::Needs;
 use rayon::prelude::*;
 use serde::Deserialize;
@@ -62,6 +63,74 @@ fn band_of(v: &PerSeed, c: usize, i: usize) -> Band {
     (mean, lo, hi)
 }
 
+impl NoiseSensitivity {
+    /// The chosen indicators of a case (NaN where undefined).
+    fn pick(&self, ind: Option<&indicators::Indicators>) -> Vec<f64> {
+        self.indicators
+            .iter()
+            .map(|i| ind.map(|v| i.get(v)).unwrap_or(f64::NAN))
+            .collect()
+    }
+
+    /// The claims' noise band draws of this sweep and signal under seeds 0 … seeds − 1, where
+    /// they are this output's computation: every case against case 0, at the experiment's seed
+    /// and finite SNR. Then both read one draw per seed.
+    fn shared_draws(&self, d: &StudyData) -> Option<Vec<std::sync::Arc<SeedDraw>>> {
+        let exp = d.exp;
+        let sim = &exp.simulation;
+        let same = (0..exp.sweeps[self.sweep].cases.len()).all(|c| {
+            let own = exp.simulation_of(self.sweep, c);
+            exp.sweeps[self.sweep].cases[c].reference == 0
+                && own.seed == sim.seed
+                && own.snr_db.to_bits() == sim.snr_db.to_bits()
+        });
+        if !(same && sim.snr_db.is_finite()) {
+            return None;
+        }
+        let kept = |case: usize| d.kept(self.sweep, case).ok();
+        d.noise_band
+            .draws(exp, &kept, self.sweep, self.signal, u64::from(self.seeds))
+    }
+
+    /// `raw[k][c][i]`: indicator i of case c with noise seed k, drawn here; as
+    /// `case_indicators`: case 0 against its own RMS, the others against case 0's, whose
+    /// moments are computed once.
+    fn own_draws(&self, d: &StudyData) -> Result<PerSeed, StudyError> {
+        let exp = d.exp;
+        let (sweep, signal) = (self.sweep, self.signal);
+        let snr = exp.simulation.snr_db;
+        let base_seed = exp.simulation.seed;
+        let cleans: Vec<&[f64]> = (0..exp.sweeps[sweep].cases.len())
+            .map(|c| Ok(d.kept(sweep, c)?.clean.as_slice()))
+            .collect::<Result<_, StudyError>>()?;
+        let healthy = noise::HealthySignal::new(cleans[0], snr)
+            .map_err(|e| StudyError::Signal(e.to_string()))?;
+        let which = match signal {
+            SignalKind::Original => noise::NoisySignal::Original,
+            SignalKind::Residual => noise::NoisySignal::Residual,
+        };
+        (0..self.seeds as u64)
+            .into_par_iter()
+            .map(|k| -> Result<Vec<Vec<f64>>, StudyError> {
+                let seed = base_seed.wrapping_add(k);
+                let mut x = Vec::new();
+                let mut reference: Option<indicators::Reference> = None;
+                cleans
+                    .iter()
+                    .enumerate()
+                    .map(|(c, clean)| {
+                        let key = noise_case_key(sweep, c);
+                        noise::noisy_signal_into(clean, &healthy, snr, seed, key, which, &mut x)
+                            .map_err(|e| StudyError::Signal(e.to_string()))?;
+                        let r = reference.get_or_insert_with(|| indicators::Reference::new(&x));
+                        Ok(self.pick(case_indicators(&x, r, c == 0).as_ref()))
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+}
+
 impl Kind for NoiseSensitivity {
     const NAME: &'static str = "noise_sensitivity";
     const LABELS: Labels = Labels::Figure;
@@ -87,44 +156,19 @@ impl Kind for NoiseSensitivity {
 
     fn analyse(&self, d: &StudyData) -> Result<Data, StudyError> {
         let exp = d.exp;
-        let (sweep, signal) = (self.sweep, self.signal);
-        let snr = exp.simulation.snr_db;
-        let base_seed = exp.simulation.seed;
-        let cleans: Vec<&[f64]> = (0..exp.sweeps[sweep].cases.len())
-            .map(|c| Ok(d.kept(sweep, c)?.clean.as_slice()))
-            .collect::<Result<_, StudyError>>()?;
-        let healthy = noise::HealthySignal::new(cleans[0], snr)
-            .map_err(|e| StudyError::Signal(e.to_string()))?;
-        let which = match signal {
-            SignalKind::Original => noise::NoisySignal::Original,
-            SignalKind::Residual => noise::NoisySignal::Residual,
+        let sweep = self.sweep;
+        let raw: PerSeed = match self.shared_draws(d) {
+            Some(draws) => draws
+                .iter()
+                .map(|cases| {
+                    cases
+                        .iter()
+                        .map(|ind| self.pick(ind.as_ref()))
+                        .collect()
+                })
+                .collect(),
+            None => self.own_draws(d)?,
         };
-        // raw[k][c][i]: indicator i of case c with noise seed k; as `case_indicators`: case 0
-        // against its own RMS, the others against case 0's, whose moments are computed once
-        let raw: PerSeed = (0..self.seeds as u64)
-            .into_par_iter()
-            .map(|k| -> Result<Vec<Vec<f64>>, StudyError> {
-                let seed = base_seed.wrapping_add(k);
-                let mut x = Vec::new();
-                let mut reference: Option<indicators::Reference> = None;
-                cleans
-                    .iter()
-                    .enumerate()
-                    .map(|(c, clean)| {
-                        let key = noise_case_key(sweep, c);
-                        noise::noisy_signal_into(clean, &healthy, snr, seed, key, which, &mut x)
-                            .map_err(|e| StudyError::Signal(e.to_string()))?;
-                        let r = reference.get_or_insert_with(|| indicators::Reference::new(&x));
-                        let ind = case_indicators(&x, r, c == 0);
-                        Ok(self
-                            .indicators
-                            .iter()
-                            .map(|i| ind.as_ref().map(|v| i.get(v)).unwrap_or(f64::NAN))
-                            .collect())
-                    })
-                    .collect()
-            })
-            .collect::<Result<_, _>>()?;
         // the plotted quantity, each seed against its own healthy case (docs/model.md P18)
         let values: PerSeed = raw
             .iter()
@@ -258,5 +302,56 @@ impl Kind for NoiseSensitivity {
             figures: vec![f],
             tables: vec![t, sep],
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::signal::indicators::Indicator;
+    use crate::study::{Compute, Shard, analyse, plan::Plan};
+
+    /// The indicators of every seed and case as bits (NaN compares equal to NaN).
+    fn bits(v: &PerSeed) -> Vec<Vec<Vec<u64>>> {
+        v.iter()
+            .map(|s| s.iter().map(|c| c.iter().map(|x| x.to_bits()).collect()).collect())
+            .collect()
+    }
+
+    #[test]
+    fn the_shared_band_draws_are_this_outputs_own_computation() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let exp = crate::experiment::load_text(
+            &root.join("experiments/noise-sensitivity-shared.yaml"),
+            "title: t\nbase: base/paper.yaml\nsimulation: {sample_rate_hz: 268200.0}\nsweeps:\n  - id: clp\n    single_crack: {tooth: 1, clp_percent: [0, 20, 40]}\noutputs:\n  - {kind: noise_sensitivity, id: n, sweep: clp, signal: residual, quantity: percent_change, seeds: 3, indicators: [rms, ku]}\n",
+        )
+        .unwrap();
+        let plan = Plan::new(&exp).unwrap();
+        let cx = Compute {
+            shard: Shard::ALL,
+            cache: None,
+            tick: &|| {},
+        };
+        let (data, _) = analyse(&exp, &plan, cx).unwrap();
+        for signal in [SignalKind::Original, SignalKind::Residual] {
+            let ns = NoiseSensitivity {
+                sweep: 0,
+                signal,
+                quantity: Quantity::PercentChange,
+                seeds: 3,
+                indicators: vec![Indicator::Rms, Indicator::Ku, Indicator::Peak],
+            };
+            let shared: PerSeed = ns
+                .shared_draws(&data)
+                .expect("a crack-only sweep at the experiment's seed shares the band")
+                .iter()
+                .map(|cases| cases.iter().map(|i| ns.pick(i.as_ref())).collect())
+                .collect();
+            let own = ns.own_draws(&data).unwrap();
+            assert_eq!(own.len(), 3);
+            assert_eq!(bits(&shared), bits(&own), "{signal:?}");
+            // the seeds differ, so equal draws are not trivially equal
+            assert_ne!(bits(&own)[0], bits(&own)[1]);
+        }
     }
 }
