@@ -155,6 +155,18 @@ pub fn compute_with(
     cache: Option<&CaseCache>,
     tick: &(dyn Fn() + Sync),
 ) -> Result<(StudyResults, ComputeTimings), AppError> {
+    let (results, timings, _) = compute_each(exps, cache, tick, false)?;
+    Ok((results, timings))
+}
+
+/// [`compute_with`], and with `render` each experiment's figure files rendered as soon as it
+/// is computed (so that its rendering overlaps the computation of the others).
+fn compute_each(
+    exps: &[Experiment],
+    cache: Option<&CaseCache>,
+    tick: &(dyn Fn() + Sync),
+    render: bool,
+) -> Result<(StudyResults, ComputeTimings, Vec<report::FigureFiles>), AppError> {
     // The experiments are independent: they run side by side on the worker threads (each
     // also parallel over its cases), and their results are taken in the given order, so the
     // report does not depend on the thread count; the first failing experiment in that order
@@ -169,16 +181,25 @@ pub fn compute_with(
                 cache,
                 tick,
             };
-            study::run_with(e, cx).map(|(r, st)| (r, st, start.elapsed()))
+            let (r, st) = study::run_with(e, cx).map_err(|err| failure(e, err))?;
+            let files = match render {
+                true => Some(report::render_experiment(&r).map_err(|err| {
+                    AppError::Failure(format!("experiment `{}`: {err}", e.id))
+                })?),
+                false => None,
+            };
+            Ok::<_, AppError>((r, st, start.elapsed(), files))
         })
         .collect();
     let mut results = Vec::with_capacity(exps.len());
+    let mut files = Vec::new();
     let mut t = ComputeTimings::default();
     for (e, c) in exps.iter().zip(computed) {
-        let (r, st, elapsed) = c.map_err(|err| failure(e, err))?;
+        let (r, st, elapsed, f) = c?;
         t.stages += st;
         t.experiments.push((e.id.clone(), elapsed));
         results.push(r);
+        files.extend(f);
     }
     Ok((
         StudyResults {
@@ -186,6 +207,7 @@ pub fn compute_with(
             stiffness_methods: None,
         },
         t,
+        files,
     ))
 }
 
@@ -291,8 +313,20 @@ pub fn run(files: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError>
                 shard: Some(shard),
             });
         }
-        let (results, timings) = match opts.stiffness_method {
-            None => compute_with(&exps, cache.as_ref(), &tick)?,
+        // the git commit is asked for while the experiments compute
+        let commit_dir = files
+            .first()
+            .and_then(|f| f.parent())
+            .map(|d| {
+                if d.as_os_str().is_empty() {
+                    PathBuf::from(".")
+                } else {
+                    d.to_path_buf()
+                }
+            });
+        let commit_job = std::thread::spawn(move || commit_dir.and_then(|d| git_commit(&d)));
+        let (results, timings, rendered) = match opts.stiffness_method {
+            None => compute_each(&exps, cache.as_ref(), &tick, true)?,
             Some(m) => {
                 let (own, _) = compute_with(&exps, cache.as_ref(), &tick)?;
                 let over = study::methods::with_stiffness_method(&exps, m);
@@ -305,29 +339,23 @@ pub fn run(files: &[PathBuf], opts: &RunOptions) -> Result<RunSummary, AppError>
                 };
                 results.stiffness_methods =
                     Some(study::methods::compare(&own, &results, own_method, m));
-                (results, timings)
+                (results, timings, Vec::new())
             }
         };
         bar.finish_and_clear();
         let t_write = Instant::now();
-        let commit = files
-            .first()
-            .and_then(|f| f.parent())
-            .map(|d| {
-                if d.as_os_str().is_empty() {
-                    Path::new(".")
-                } else {
-                    d
-                }
-            })
-            .and_then(git_commit);
+        let commit = commit_job.join().unwrap_or(None);
         let meta = RunMeta {
             version: env!("CARGO_PKG_VERSION").to_string(),
             commit,
             run_seconds: start.elapsed().as_secs_f64(),
         };
-        report::write_into(&results, &meta, &out)
-            .map_err(|e| AppError::Failure(format!("{} ({})", e, opts.out.display())))?;
+        let written = if rendered.is_empty() {
+            report::write_into(&results, &meta, &out)
+        } else {
+            report::write_rendered(&results, &rendered, &meta, &out)
+        };
+        written.map_err(|e| AppError::Failure(format!("{} ({})", e, opts.out.display())))?;
         let write = t_write.elapsed();
         let summary = summary_of(
             &results,

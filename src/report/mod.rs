@@ -9,7 +9,7 @@ pub mod plot;
 pub use html::RunMeta;
 
 use crate::paths;
-use crate::results::{Figure, FigureKind, StudyResults};
+use crate::results::{ExperimentResult, Figure, FigureKind, StudyResults};
 use std::path::Path;
 
 /// Why the report could not be written.
@@ -112,6 +112,32 @@ pub fn write(results: &StudyResults, meta: &RunMeta, out: &Path) -> Result<(), R
     write_into(results, meta, &guard)
 }
 
+/// The files of one experiment's figures, in figure order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FigureFiles {
+    pub svgs: Vec<String>,
+    pub csvs: Vec<String>,
+}
+
+/// Renders the SVG and CSV files of one experiment's figures (in parallel). Called for each
+/// experiment as soon as it is computed, so that the rendering of one overlaps the
+/// computation of the others.
+pub fn render_experiment(e: &ExperimentResult) -> Result<FigureFiles, ReportError> {
+    use rayon::prelude::*;
+    let places = placements(&e.figures);
+    let (svgs, csvs) = rayon::join(
+        || {
+            e.figures
+                .par_iter()
+                .zip(places)
+                .map(|(f, p)| plot::render_placed(f, p).map_err(ReportError::Render))
+                .collect::<Result<Vec<_>, _>>()
+        },
+        || e.figures.par_iter().map(csv::figure_csv).collect(),
+    );
+    Ok(FigureFiles { svgs: svgs?, csvs })
+}
+
 /// Writes the whole report into the locked output directory, replacing it only when everything
 /// succeeded.
 pub fn write_into(
@@ -120,34 +146,41 @@ pub fn write_into(
     out: &paths::OutputGuard,
 ) -> Result<(), ReportError> {
     use rayon::prelude::*;
-    let svgs = render_figures(results)?;
-    // the page, results.json and the figures' CSV files are independent: built side by side
-    let ((page, json), csvs) = rayon::join(
-        || {
-            rayon::join(
-                || html::render(results, &svgs, meta).map_err(ReportError::Render),
-                || results_json(results),
-            )
-        },
-        || {
-            results
-                .experiments
-                .par_iter()
-                .map(|e| {
-                    e.figures
-                        .par_iter()
-                        .map(csv::figure_csv)
-                        .collect::<Vec<_>>()
-                })
-                .collect::<Vec<_>>()
-        },
+    let files = results
+        .experiments
+        .par_iter()
+        .map(render_experiment)
+        .collect::<Result<Vec<_>, _>>()?;
+    write_rendered(results, &files, meta, out)
+}
+
+/// [`write_into`] with the figure files of each experiment already rendered
+/// ([`render_experiment`], `files[i]` of experiment i).
+pub fn write_rendered(
+    results: &StudyResults,
+    files: &[FigureFiles],
+    meta: &RunMeta,
+    out: &paths::OutputGuard,
+) -> Result<(), ReportError> {
+    if files.len() != results.experiments.len() {
+        return Err(ReportError::Render(format!(
+            "{} rendered experiments for {} results",
+            files.len(),
+            results.experiments.len()
+        )));
+    }
+    let svgs: Vec<Vec<String>> = files.iter().map(|f| f.svgs.clone()).collect();
+    // the page and results.json are independent: built side by side
+    let (page, json) = rayon::join(
+        || html::render(results, &svgs, meta).map_err(ReportError::Render),
+        || results_json(results),
     );
     let (page, json) = (page?, json?);
     out.write(|dir| -> Result<(), ReportError> {
-        for ((e, figs), csvs) in results.experiments.iter().zip(&svgs).zip(&csvs) {
-            for ((f, svg), csv) in e.figures.iter().zip(figs).zip(csvs) {
-                let svg_path = dir.join(paths::figure_svg(&e.id, &f.id));
-                let csv_path = dir.join(paths::figure_csv(&e.id, &f.id));
+        for (e, f) in results.experiments.iter().zip(files) {
+            for ((fig, svg), csv) in e.figures.iter().zip(&f.svgs).zip(&f.csvs) {
+                let svg_path = dir.join(paths::figure_svg(&e.id, &fig.id));
+                let csv_path = dir.join(paths::figure_csv(&e.id, &fig.id));
                 for p in [&svg_path, &csv_path] {
                     if let Some(parent) = p.parent() {
                         std::fs::create_dir_all(parent)?;

@@ -65,10 +65,12 @@ impl std::ops::AddAssign for Timings {
 /// Loads and validates experiment files, with the preflight of the physical models (the
 /// `check` command refuses what this refuses); ids must be unique.
 pub fn load_all(paths: &[PathBuf]) -> Result<Vec<Experiment>, InputError> {
+    use rayon::prelude::*;
     let exps = experiment::load_all(paths)?;
-    for e in &exps {
-        Plan::new(e)?;
-    }
+    // the preflights side by side; the first refusal in file order is the one reported
+    let checked: Vec<Result<(), InputError>> =
+        exps.par_iter().map(|e| Plan::new(e).map(|_| ())).collect();
+    checked.into_iter().collect::<Result<(), _>>()?;
     Ok(exps)
 }
 
@@ -105,8 +107,8 @@ pub fn check_all(paths: &[PathBuf]) -> Result<Vec<(Experiment, Vec<String>)>, In
 /// Number of cases whose signals a shard of an experiment analyses (those of the simulations
 /// it owns: one per distinct crack state and operating point), for progress bars.
 pub fn case_count(exp: &Experiment, shard: Shard) -> usize {
-    match Plan::new(exp) {
-        Ok(p) if p.needs.dynamics => {
+    match Plan::needs(exp) {
+        Ok(needs) if needs.dynamics => {
             let states = data::DistinctStates::simulations(exp);
             states
                 .users()

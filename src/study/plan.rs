@@ -23,6 +23,25 @@ impl Plan {
     pub fn new(exp: &Experiment) -> Result<Plan, InputError> {
         let pairs = Pairs::of(exp);
         let meshes = preflight::pairs(exp, &pairs)?;
+        let (outputs, claims, needs) = Self::specs(exp)?;
+        preflight::models(exp, &pairs, &meshes, &needs)?;
+        let warnings = preflight::warnings(exp, &pairs, &meshes, &needs);
+        Ok(Plan {
+            outputs,
+            claims,
+            needs,
+            warnings,
+        })
+    }
+
+    /// What the outputs and claims of an experiment need, without the preflight of the
+    /// physical models (for counting an experiment's cases).
+    pub fn needs(exp: &Experiment) -> Result<Needs, InputError> {
+        Ok(Self::specs(exp)?.2)
+    }
+
+    /// The typed outputs and claims and what they need.
+    fn specs(exp: &Experiment) -> Result<(Vec<Output>, Vec<ClaimSpec>, Needs), InputError> {
         let outputs = outputs::parse_all(exp)?;
         let claims = claims::parse_all(exp)?;
         let mut needs = Needs {
@@ -41,13 +60,6 @@ impl Plan {
         }
         needs.at.clear();
         needs.sweep = None;
-        preflight::models(exp, &pairs, &meshes, &needs)?;
-        let warnings = preflight::warnings(exp, &pairs, &meshes, &needs);
-        Ok(Plan {
-            outputs,
-            claims,
-            needs,
-            warnings,
-        })
+        Ok((outputs, claims, needs))
     }
 }
