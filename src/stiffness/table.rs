@@ -90,4 +90,69 @@ impl MeshStiffness {
         let (c, n) = self.contacts(phi);
         c[..n].iter().map(|p| p.k).sum()
     }
+
+    /// K_T(φ_i) at φ_i = 2π i/n, i = 0 … n−1 (paper eq. (4)), as [`MeshStiffness::total`]
+    /// gives it at every angle. When n is a multiple of the number of pinion teeth Z, the
+    /// contact positions are computed over the first tooth pitch only and reused with the tooth
+    /// index shifted, because tooth t engages at t·2π/Z (docs/model.md §1.4); an angle whose
+    /// pairs change within 1e-9 rad (a pair engaging or leaving on the sample, where rounding
+    /// decides) is evaluated directly at each pitch instead, so the counts are those of
+    /// `total` and the stiffnesses agree with it to rounding.
+    pub fn totals(&self, n: usize) -> Vec<f64> {
+        let teeth = self.pairs.len();
+        let angle = |i: usize| std::f64::consts::TAU * i as f64 / n as f64;
+        if teeth == 0 || !n.is_multiple_of(teeth) {
+            return (0..n).map(|i| self.total(angle(i))).collect();
+        }
+        let period = n / teeth;
+        let teeth_at = |phi: f64| -> Vec<usize> {
+            self.mesh
+                .contacts(phi)
+                .as_slice()
+                .iter()
+                .map(|&(t, _)| t)
+                .collect()
+        };
+        let pitch: Vec<_> = (0..period)
+            .map(|r| {
+                let phi = angle(r);
+                let c = self.mesh.contacts(phi);
+                let own: Vec<usize> = c.as_slice().iter().map(|&(t, _)| t).collect();
+                let settled = teeth_at(phi - 1e-9) == own && teeth_at(phi + 1e-9) == own;
+                (c, settled)
+            })
+            .collect();
+        let mut out = Vec::with_capacity(n);
+        for shift in 0..teeth {
+            out.extend(pitch.iter().enumerate().map(|(r, (c, settled))| {
+                if !settled {
+                    return self.total(angle(shift * period + r));
+                }
+                c.as_slice()
+                    .iter()
+                    .map(|&(tooth, s)| self.pairs[(tooth + shift) % teeth].at(s))
+                    .sum::<f64>()
+            }));
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_periodic_totals_are_the_direct_ones() {
+        // one cracked tooth: the curve is not periodic per tooth, only its kinematics are
+        let mesh = crate::dynamics::tests::cracked_stiffness();
+        for n in [36_000, 3_600, 3_601] {
+            let totals = mesh.totals(n);
+            assert_eq!(totals.len(), n);
+            let mut worst: f64 = 0.0;
+            for (i, &k) in totals.iter().enumerate() {
+                let direct = mesh.total(std::f64::consts::TAU * i as f64 / n as f64);
+                worst = worst.max((k - direct).abs() / direct);
+            }
+            assert!(worst < 1e-12, "n = {n}: relative gap {worst:e}");
+        }
+    }
 }

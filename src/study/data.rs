@@ -22,7 +22,6 @@ use crate::signal::noise;
 use crate::stiffness::{FittedTeeth, MeshStiffness, PairTableCache, StiffnessModel};
 use rayon::prelude::*;
 use std::collections::HashMap;
-use std::f64::consts::PI;
 use std::sync::{Arc, OnceLock};
 
 /// Angular samples per revolution used for K_T statistics and stiffness figures (0.01°).
@@ -57,9 +56,7 @@ impl StiffnessCase {
     /// K_T over one revolution at [`KT_SAMPLES`] angles, with min, mean and max.
     pub fn curve(&self) -> &KtCurve {
         self.curve.get_or_init(|| {
-            let samples: Vec<f64> = (0..KT_SAMPLES)
-                .map(|i| self.mesh.total(2.0 * PI * i as f64 / KT_SAMPLES as f64))
-                .collect();
+            let samples = self.mesh.totals(KT_SAMPLES);
             KtCurve {
                 min: samples.iter().copied().fold(f64::INFINITY, f64::min),
                 max: samples.iter().copied().fold(f64::NEG_INFINITY, f64::max),
