@@ -172,25 +172,26 @@ fn compute_each(
     // report does not depend on the thread count; the first failing experiment in that order
     // is the one reported.
     use rayon::prelude::*;
-    let computed: Vec<_> =
-        exps.par_iter()
-            .map(|e| {
-                let start = Instant::now();
-                let cx = Compute {
-                    shard: Shard::ALL,
-                    cache,
-                    tick,
-                };
-                let (r, st) = study::run_with(e, cx).map_err(|err| failure(e, err))?;
-                let files = match render {
-                    true => Some(report::render_experiment(&r).map_err(|err| {
-                        AppError::Failure(format!("experiment `{}`: {err}", e.id))
-                    })?),
-                    false => None,
-                };
-                Ok::<_, AppError>((r, st, start.elapsed(), files))
-            })
-            .collect();
+    let computed: Vec<_> = exps
+        .par_iter()
+        .map(|e| {
+            let start = Instant::now();
+            let cx = Compute {
+                shard: Shard::ALL,
+                cache,
+                tick,
+            };
+            let (r, st) = study::run_with(e, cx).map_err(|err| failure(e, err))?;
+            let files = if render {
+                let f = report::render_experiment(&r)
+                    .map_err(|err| AppError::Failure(format!("experiment `{}`: {err}", e.id)))?;
+                Some(f)
+            } else {
+                None
+            };
+            Ok::<_, AppError>((r, st, start.elapsed(), files))
+        })
+        .collect();
     let mut results = Vec::with_capacity(exps.len());
     let mut files = Vec::new();
     let mut t = ComputeTimings::default();

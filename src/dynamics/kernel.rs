@@ -666,7 +666,8 @@ mod x86 {
     // SAFETY (every `unsafe` block in this module): the intrinsics need AVX-512F (V8) or AVX
     // (V4x2); these operations are inlined into `run_avx512` and `run_avx2` respectively, which
     // `run_lanes` calls only on CPUs with those features. Loads and stores are unaligned, from
-    // and to 64-byte `Lanes<8>` / `[f64; 8]`.
+    // and to 64-byte `Lanes<8>` / `[f64; 8]`. S1 uses SSE2 only, which every x86-64 CPU has, on
+    // register values (no memory access).
     macro_rules! binary {
         ($tr:ident, $f:ident, $i512:ident, $i256:ident) => {
             impl $tr for V8 {
