@@ -5,8 +5,9 @@
 //!
 //! Seed k is the experiment's seed + k, with the same streams per case and realisation as the
 //! analysis (docs/model.md §4.8): seed 0 gives the indicators the report prints, seeds 1 … K−1
-//! are new draws, as in the noise study of experiment 07. A sweep and signal are drawn on first
-//! use and kept.
+//! are new draws, as in the noise study of experiment 07. Each (sweep, signal, seed) is drawn
+//! on first use and kept; `noise_sensitivity` reads the same draws where it would compute the
+//! same numbers.
 
 use super::metric::{Metric, Quantity, SignalKind};
 use super::summary::{SignalCase, case_indicators, noise_case_key};
