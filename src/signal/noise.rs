@@ -297,6 +297,21 @@ pub fn noisy_signal_into(
 ) -> Result<(), NoiseError> {
     check_lengths(x_case, healthy.x)?;
     let sigma_case = noise_sigma(x_case, snr_db)?;
+    noisy_signal_with_sigma(x_case, sigma_case, healthy, seed, case_index, which, out)
+}
+
+/// [`noisy_signal_into`] with σ of n₁ already computed by [`noise_sigma`] for `x_case` (so
+/// that re-draws under other seeds need not recompute it); the same numbers.
+pub fn noisy_signal_with_sigma(
+    x_case: &[f64],
+    sigma_case: f64,
+    healthy: &HealthySignal<'_>,
+    seed: u64,
+    case_index: u32,
+    which: NoisySignal,
+    out: &mut Vec<f64>,
+) -> Result<(), NoiseError> {
+    check_lengths(x_case, healthy.x)?;
     let mut n1 = NoiseSource::for_case(seed, case_index, REALISATION_CASE);
     out.clear();
     out.reserve(x_case.len());

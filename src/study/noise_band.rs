@@ -32,9 +32,9 @@ type Cell = Arc<OnceLock<Option<Arc<SeedDraw>>>>;
 pub struct NoiseBand {
     /// `(sweep, signal slot, seed offset k)` → its draw.
     cells: Mutex<HashMap<(usize, usize, u64), Cell>>,
-    /// `[sweep]`: σ of the noise on each case's reference signal at the case's own SNR, the
-    /// same under every seed and for both signals.
-    sigmas: Vec<OnceLock<Option<Vec<f64>>>>,
+    /// `[sweep]`: per case, σ of the noise on its own clean signal and on its reference's at
+    /// the case's own SNR, the same under every seed and for both signals.
+    sigmas: Vec<OnceLock<Option<Vec<Sigmas>>>>,
 }
 
 /// The band's slot of a signal kind.
@@ -128,18 +128,29 @@ fn band_snr(exp: &Experiment, sweep: usize, c: usize) -> f64 {
     }
 }
 
-/// σ of the noise on each case's reference clean signal at the case's own SNR; None when a
-/// case has no kept signals or the noise cannot be drawn.
+/// σ of a case's noise n₁ and of the noise n₂ on its reference's clean signal.
+#[derive(Debug, Clone, Copy)]
+struct Sigmas {
+    own: f64,
+    reference: f64,
+}
+
+/// σ of the noise on each case's own and reference clean signals at the case's own SNR; None
+/// when a case has no kept signals or the noise cannot be drawn.
 fn reference_sigmas<'a>(
     exp: &Experiment,
     kept: &dyn Fn(usize) -> Option<&'a SignalCase>,
     sweep: usize,
-) -> Option<Vec<f64>> {
+) -> Option<Vec<Sigmas>> {
     let sw = exp.sweeps.get(sweep)?;
     (0..sw.cases.len())
         .map(|c| {
-            let reference = kept(sw.cases[c].reference)?;
-            noise::noise_sigma(&reference.clean, band_snr(exp, sweep, c)).ok()
+            let snr = band_snr(exp, sweep, c);
+            let sigma = |s: &SignalCase| noise::noise_sigma(&s.clean, snr).ok();
+            Some(Sigmas {
+                own: sigma(kept(c)?)?,
+                reference: sigma(kept(sw.cases[c].reference)?)?,
+            })
         })
         .collect()
 }
@@ -152,7 +163,7 @@ fn draw<'a>(
     kept: &dyn Fn(usize) -> Option<&'a SignalCase>,
     sweep: usize,
     signal: SignalKind,
-    sigmas: &[f64],
+    sigmas: &[Sigmas],
     k: u64,
 ) -> Option<SeedDraw> {
     // the claim kept the sweep's signals (its needs); a case without them gives no band
@@ -167,12 +178,12 @@ fn draw<'a>(
     // signal with the σ of its noise (as the analysis draws it)
     let draw_into = |c: usize, x: &mut Vec<f64>| -> Option<()> {
         let sc: &SignalCase = cases.get(c)?;
+        let sigma = sigmas.get(c)?;
         let healthy =
-            noise::HealthySignal::with_sigma(&cases.get(reference(c))?.clean, *sigmas.get(c)?);
+            noise::HealthySignal::with_sigma(&cases.get(reference(c))?.clean, sigma.reference);
         let seed = exp.simulation_of(sweep, c).seed.wrapping_add(k);
         let key = noise_case_key(sweep, c);
-        let snr = band_snr(exp, sweep, c);
-        noise::noisy_signal_into(&sc.clean, &healthy, snr, seed, key, which, x).ok()
+        noise::noisy_signal_with_sigma(&sc.clean, sigma.own, &healthy, seed, key, which, x).ok()
     };
     // as `case_indicators`: a reference against its own RMS, the others against their
     // reference's noisy signal of this seed, whose moments are computed once

@@ -109,6 +109,11 @@ impl NoiseSensitivity {
             SignalKind::Original => noise::NoisySignal::Original,
             SignalKind::Residual => noise::NoisySignal::Residual,
         };
+        // σ of each case's own noise, the same under every seed
+        let sigmas: Vec<f64> = cleans
+            .iter()
+            .map(|x| noise::noise_sigma(x, snr).map_err(|e| StudyError::Signal(e.to_string())))
+            .collect::<Result<_, _>>()?;
         (0..self.seeds as u64)
             .into_par_iter()
             .map(|k| -> Result<Vec<Vec<f64>>, StudyError> {
@@ -120,8 +125,11 @@ impl NoiseSensitivity {
                     .enumerate()
                     .map(|(c, clean)| {
                         let key = noise_case_key(sweep, c);
-                        noise::noisy_signal_into(clean, &healthy, snr, seed, key, which, &mut x)
-                            .map_err(|e| StudyError::Signal(e.to_string()))?;
+                        let sigma = sigmas[c];
+                        noise::noisy_signal_with_sigma(
+                            clean, sigma, &healthy, seed, key, which, &mut x,
+                        )
+                        .map_err(|e| StudyError::Signal(e.to_string()))?;
                         let r = reference.get_or_insert_with(|| indicators::Reference::new(&x));
                         Ok(self.pick(case_indicators(&x, r, c == 0).as_ref()))
                     })
