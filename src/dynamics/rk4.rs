@@ -30,6 +30,8 @@ pub(crate) const STAGE_END: usize = 2;
 /// instant it is evaluated (in half steps from the start of the step: 0, 1, 1, 2), so a
 /// time-dependent excitation can be looked up instead of recomputed. Generic over the number
 /// type so that a batch of cases in SIMD lanes performs the scalar operations lane by lane.
+/// The reference form of the step, used by the tests' twelve-state model; the production kernel
+/// evaluates the same step in scaled coordinates (`kernel::step`, docs/model.md §4.7).
 #[cfg(test)]
 #[inline(always)]
 pub(crate) fn rk4_step<T: Real, const D: usize>(
