@@ -185,33 +185,34 @@ pub(crate) struct DynamicForcing<T> {
     pub gain: T,
 }
 
-impl Forcing<f64> for StaticForcing<f64> {
+/// A one-case table entry in a one-number register type (`f64`, or on x86-64 [`x86::S1`]).
+impl<T: Scalar> Forcing<T> for StaticForcing<f64> {
     #[inline(always)]
-    fn kt(&self) -> f64 {
-        self.kt
+    fn kt(&self) -> T {
+        T::splat(self.kt)
     }
     #[inline(always)]
-    fn drive(&self, _: &Coeffs<f64>) -> f64 {
-        self.drive
+    fn drive(&self, _: &Coeffs<T>) -> T {
+        T::splat(self.drive)
     }
     #[inline(always)]
-    fn gain(&self, c: &Coeffs<f64>) -> f64 {
+    fn gain(&self, c: &Coeffs<T>) -> T {
         c.g
     }
 }
 
-impl Forcing<f64> for DynamicForcing<f64> {
+impl<T: Scalar> Forcing<T> for DynamicForcing<f64> {
     #[inline(always)]
-    fn kt(&self) -> f64 {
-        self.kt
+    fn kt(&self) -> T {
+        T::splat(self.kt)
     }
     #[inline(always)]
-    fn drive(&self, c: &Coeffs<f64>) -> f64 {
+    fn drive(&self, c: &Coeffs<T>) -> T {
         c.d0
     }
     #[inline(always)]
-    fn gain(&self, _: &Coeffs<f64>) -> f64 {
-        self.gain
+    fn gain(&self, _: &Coeffs<T>) -> T {
+        T::splat(self.gain)
     }
 }
 
@@ -601,27 +602,6 @@ mod x86 {
     #[derive(Clone, Copy)]
     #[repr(transparent)]
     pub(crate) struct S1(__m128d);
-    impl Add for S1 {
-        type Output = Self;
-        #[inline(always)]
-        fn add(self, o: Self) -> Self {
-            S1(unsafe { _mm_add_pd(self.0, o.0) })
-        }
-    }
-    impl Sub for S1 {
-        type Output = Self;
-        #[inline(always)]
-        fn sub(self, o: Self) -> Self {
-            S1(unsafe { _mm_sub_pd(self.0, o.0) })
-        }
-    }
-    impl Mul for S1 {
-        type Output = Self;
-        #[inline(always)]
-        fn mul(self, o: Self) -> Self {
-            S1(unsafe { _mm_mul_pd(self.0, o.0) })
-        }
-    }
     impl Real for S1 {
         #[inline(always)]
         fn splat(v: f64) -> Self {
@@ -634,42 +614,13 @@ mod x86 {
             unsafe { _mm_cvtsd_f64(self.0) }
         }
     }
-    impl Forcing<S1> for super::StaticForcing<f64> {
-        #[inline(always)]
-        fn kt(&self) -> S1 {
-            S1::splat(self.kt)
-        }
-        #[inline(always)]
-        fn drive(&self, _: &Coeffs<S1>) -> S1 {
-            S1::splat(self.drive)
-        }
-        #[inline(always)]
-        fn gain(&self, c: &Coeffs<S1>) -> S1 {
-            c.g
-        }
-    }
-    impl Forcing<S1> for super::DynamicForcing<f64> {
-        #[inline(always)]
-        fn kt(&self) -> S1 {
-            S1::splat(self.kt)
-        }
-        #[inline(always)]
-        fn drive(&self, c: &Coeffs<S1>) -> S1 {
-            c.d0
-        }
-        #[inline(always)]
-        fn gain(&self, _: &Coeffs<S1>) -> S1 {
-            S1::splat(self.gain)
-        }
-    }
-
     // SAFETY (every `unsafe` block in this module): the intrinsics need AVX-512F (V8) or AVX
     // (V4x2); these operations are inlined into `run_avx512` and `run_avx2` respectively, which
     // `run_lanes` calls only on CPUs with those features. Loads and stores are unaligned, from
     // and to 64-byte `Lanes<8>` / `[f64; 8]`. S1 uses SSE2 only, which every x86-64 CPU has, on
     // register values (no memory access).
     macro_rules! binary {
-        ($tr:ident, $f:ident, $i512:ident, $i256:ident) => {
+        ($tr:ident, $f:ident, $i512:ident, $i256:ident, $i128:ident) => {
             impl $tr for V8 {
                 type Output = Self;
                 #[inline(always)]
@@ -684,11 +635,18 @@ mod x86 {
                     unsafe { V4x2($i256(self.0, o.0), $i256(self.1, o.1)) }
                 }
             }
+            impl $tr for S1 {
+                type Output = Self;
+                #[inline(always)]
+                fn $f(self, o: Self) -> Self {
+                    S1(unsafe { $i128(self.0, o.0) })
+                }
+            }
         };
     }
-    binary!(Add, add, _mm512_add_pd, _mm256_add_pd);
-    binary!(Sub, sub, _mm512_sub_pd, _mm256_sub_pd);
-    binary!(Mul, mul, _mm512_mul_pd, _mm256_mul_pd);
+    binary!(Add, add, _mm512_add_pd, _mm256_add_pd, _mm_add_pd);
+    binary!(Sub, sub, _mm512_sub_pd, _mm256_sub_pd, _mm_sub_pd);
+    binary!(Mul, mul, _mm512_mul_pd, _mm256_mul_pd, _mm_mul_pd);
 
     impl Real for V8 {
         #[inline(always)]
