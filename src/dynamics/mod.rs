@@ -17,6 +17,7 @@ mod kernel;
 mod model;
 mod modes;
 mod rk4;
+mod scratch;
 
 pub use friction::{
     ContactFrame, FrictionLoads, friction, load_sharing, moment_arms, sliding_sign,
@@ -322,26 +323,26 @@ fn run_lanes(lanes: &[&Prepared; LANES], path: LanePath) -> Vec<(Vec<f64>, Vec<f
                 Forcings::Static(t) => &t[..],
                 Forcings::Dynamic(_) => unreachable!("lane groups share the friction load"),
             });
-            let table: Vec<StaticForcing<Lanes<LANES>>> = (0..len)
-                .map(|j| StaticForcing {
-                    kt: Lanes::gather(&t, |t| t[j].kt),
-                    drive: Lanes::gather(&t, |t| t[j].drive),
-                })
-                .collect();
+            let mut table = scratch::take(len);
+            table.extend((0..len).map(|j| StaticForcing {
+                kt: Lanes::gather(&t, |t| t[j].kt),
+                drive: Lanes::gather(&t, |t| t[j].drive),
+            }));
             kernel::run_lanes(&c, &table, s, &z0, &mut out, path);
+            scratch::give(table);
         }
         FrictionLoad::Dynamic => {
             let t = lanes.map(|p| match &p.forcing {
                 Forcings::Dynamic(t) => &t[..],
                 Forcings::Static(_) => unreachable!("lane groups share the friction load"),
             });
-            let table: Vec<DynamicForcing<Lanes<LANES>>> = (0..len)
-                .map(|j| DynamicForcing {
-                    kt: Lanes::gather(&t, |t| t[j].kt),
-                    gain: Lanes::gather(&t, |t| t[j].gain),
-                })
-                .collect();
+            let mut table = scratch::take(len);
+            table.extend((0..len).map(|j| DynamicForcing {
+                kt: Lanes::gather(&t, |t| t[j].kt),
+                gain: Lanes::gather(&t, |t| t[j].gain),
+            }));
             kernel::run_lanes(&c, &table, s, &z0, &mut out, path);
+            scratch::give(table);
         }
     }
     let extremes = out.map(|r| Extremes::of(&r));
@@ -355,6 +356,16 @@ fn run_lanes(lanes: &[&Prepared; LANES], path: LanePath) -> Vec<(Vec<f64>, Vec<f
 enum Forcings {
     Static(Vec<StaticForcing<f64>>),
     Dynamic(Vec<DynamicForcing<f64>>),
+}
+
+/// A case's table goes back to its thread's pool for the next simulation.
+impl Drop for Forcings {
+    fn drop(&mut self) {
+        match self {
+            Forcings::Static(t) => scratch::give(std::mem::take(t)),
+            Forcings::Dynamic(t) => scratch::give(std::mem::take(t)),
+        }
+    }
 }
 
 /// One validated simulation, ready to integrate.

@@ -346,7 +346,7 @@ impl Kinematics {
 /// kernel's forcing by `make` (by the periodic construction when 2N is a multiple of the number
 /// of pinion teeth, with the kinematics `kinematics` when they are given and belong to this
 /// mesh, else directly), and checks that every K_T is positive and finite.
-pub(crate) fn tabulate<F: Copy>(
+pub(crate) fn tabulate<F: Copy + super::scratch::Pooled>(
     stiffness: &MeshStiffness,
     mu: f64,
     samples_per_revolution: usize,
@@ -374,7 +374,7 @@ pub(crate) fn tabulate<F: Copy>(
             sum += e.kt;
         }
     };
-    let mut table = Vec::with_capacity(2 * n);
+    let mut table = super::scratch::take(2 * n);
     let own;
     let kinematics = match kinematics {
         Some(k) if k.is_for(&stiffness.mesh, n, phase_offset) => Some(k),
