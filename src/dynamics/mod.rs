@@ -194,7 +194,7 @@ pub fn simulate(
 
 /// [`simulate`] of `case` with the kernel path `path`.
 fn simulate_case(case: &Case<'_>, path: LanePath) -> Result<Response, DynamicsError> {
-    let p = Prepared::new(case, None)?;
+    let p = Prepared::new(case, &mut Vec::new())?;
     let kept = p.schedule.samples - p.schedule.first_kept;
     let (mut y1, mut mesh_force) = (Vec::with_capacity(kept), Vec::with_capacity(kept));
     let mut out = kernel::Record::new(&mut y1, &mut mesh_force);
@@ -229,18 +229,7 @@ pub fn simulate_batch(cases: &[Case<'_>]) -> Vec<Result<Response, DynamicsError>
     let mut shared: Vec<Arc<Kinematics>> = Vec::new();
     let prepared: Vec<Result<Prepared, DynamicsError>> = cases
         .iter()
-        .map(|case| {
-            let kin = Prepared::kinematics_key(case).and_then(|(n, phase)| {
-                let mesh = &case.stiffness.mesh;
-                if let Some(k) = shared.iter().find(|k| k.is_for(mesh, n, phase)) {
-                    return Some(k.clone());
-                }
-                let k = Arc::new(Kinematics::new(mesh, n, phase)?);
-                shared.push(k.clone());
-                Some(k)
-            });
-            Prepared::new(case, kin.as_ref())
-        })
+        .map(|case| Prepared::new(case, &mut shared))
         .collect();
     let mut results: Vec<Option<Result<Response, DynamicsError>>> =
         prepared.iter().map(|_| None).collect();
@@ -383,8 +372,9 @@ struct Prepared {
 
 impl Prepared {
     /// Validates the inputs (in the order of the checks' documentation in [`simulate`]) and
-    /// tabulates the excitation, with `kinematics` when they belong to this case's mesh.
-    fn new(case: &Case<'_>, kinematics: Option<&Arc<Kinematics>>) -> Result<Self, DynamicsError> {
+    /// tabulates the excitation, with the contact kinematics of `shared` that belong to this
+    /// case's mesh, N and phase (computed and added there when none does).
+    fn new(case: &Case<'_>, shared: &mut Vec<Arc<Kinematics>>) -> Result<Self, DynamicsError> {
         let Case {
             pair,
             op,
@@ -400,7 +390,14 @@ impl Prepared {
         let h = 1.0 / sim.sample_rate;
         let coeffs = Coeffs::of(&model, h);
         let (mu, phase) = (model.mu, sim.phase_offset);
-        let kin = kinematics.map(|k| &**k);
+        let mesh = &stiffness.mesh;
+        if !shared.iter().any(|k| k.is_for(mesh, n, phase)) {
+            shared.extend(Kinematics::new(mesh, n, phase).map(Arc::new));
+        }
+        let kin = shared
+            .iter()
+            .find(|k| k.is_for(mesh, n, phase))
+            .map(|k| &**k);
         let (forcing, stats) = match opts.friction_load {
             FrictionLoad::Static => {
                 let (t, stats) = tabulate(stiffness, mu, n, phase, kin, |e| {
@@ -436,14 +433,6 @@ impl Prepared {
             stats,
             z0,
         })
-    }
-
-    /// N and the phase offset of a case whose sample rate is valid (the kinematics' key
-    /// besides the mesh); None when the checks of [`Prepared::new`] will refuse it.
-    fn kinematics_key(case: &Case<'_>) -> Option<(usize, f64)> {
-        check_sample_rate(case.sim).ok()?;
-        let n = samples_per_revolution(case.sim, case.op).ok()?;
-        Some((n, case.sim.phase_offset))
     }
 
     /// Cases with equal keys can share SIMD lanes (same schedule and table length, same kind

@@ -520,7 +520,7 @@ fn the_portable_lane_kernel_equals_the_dispatched_one() {
     for group in [[0, 1, 3, 6, 7, 10], [2, 5, 8, 2, 5, 8]] {
         let p: Vec<Prepared> = group
             .iter()
-            .map(|&i| Prepared::new(&cases[i], None).unwrap())
+            .map(|&i| Prepared::new(&cases[i], &mut Vec::new()).unwrap())
             .collect();
         let lanes: [&Prepared; LANES] = std::array::from_fn(|l| &p[l.min(p.len() - 1)]);
         let fastest = run_lanes(&lanes, LanePath::Fastest);
